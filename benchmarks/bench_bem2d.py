@@ -19,7 +19,7 @@ import numpy as np
 
 
 def case(froude=0.15, headings_deg=(135.0,)):
-    import engine
+    from seasheet import engine
 
     hull = engine.example_hull("modified-wigley")
     panels = hull.panels(30)
@@ -43,8 +43,8 @@ def main(argv=None):
 
     if args.threads:
         numba.set_num_threads(args.threads)
-    from engine.bem2d import solve_batch
-    from engine.bem2d import solver as S
+    from seasheet.engine.bem2d import solve_batch
+    from seasheet.engine.bem2d import solver as S
 
     panels, K, k0, beta = case(args.froude, args.headings)
     t0 = time.perf_counter()

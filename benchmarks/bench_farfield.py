@@ -32,9 +32,9 @@ import statistics
 import time
 
 import numpy as np
+from seasheet.engine.farfield import steady as steady_mod
 
-import engine
-from engine.farfield import steady as steady_mod
+from seasheet import engine
 
 
 def _cases():
@@ -62,8 +62,7 @@ def _nd(all_forces):
 
 def tables():
     from scipy.integrate import quad
-
-    from engine.farfield import FarFieldOptions
+    from seasheet.engine.farfield import FarFieldOptions
 
     mw = engine.example_hull("modified-wigley")
     lam = np.round(np.arange(0.3, 3.0001, 0.05), 3)
@@ -177,7 +176,7 @@ def tables():
 
 def open_ends():
     """Open ends: seed 001's tails ("none") against n_fourier, the default "auto" (cut-off there), sections."""
-    from engine.farfield import FarFieldOptions
+    from seasheet.engine.farfield import FarFieldOptions
 
     lams = [0.3, 0.5, 1.0, 1.5]
     treat = [("none, n_fourier 64", FarFieldOptions(end_treatment="none", n_fourier=64)),

@@ -14,7 +14,7 @@ import warnings
 
 import numpy as np
 
-import engine
+from seasheet import engine
 
 
 def main():

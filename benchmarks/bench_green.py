@@ -26,9 +26,8 @@ import time
 import numba
 import numpy as np
 from scipy import special
-
-from engine.bem2d.green import exp_e1
-from engine.constants import G
+from seasheet.engine.bem2d.green import exp_e1
+from seasheet.engine.constants import G
 
 
 def quarter_disc(n, rng, rmax=60.0):
@@ -74,7 +73,7 @@ def median_time(fn, u, runs):
 
 
 def first_call_times():
-    code = ("import time; t=time.perf_counter(); from engine.bem2d.green import exp_e1; t1=time.perf_counter();"
+    code = ("import time; t=time.perf_counter(); from seasheet.engine.bem2d.green import exp_e1; t1=time.perf_counter();"
             "exp_e1(-1-1j, parallel=False); t2=time.perf_counter(); exp_e1(-1-1j, parallel=True);"
             "t3=time.perf_counter(); print(t1-t, t2-t1, t3-t2)")
     out = {}

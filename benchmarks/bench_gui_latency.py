@@ -39,7 +39,7 @@ def main(argv=None):
     from PySide6.QtWidgets import QApplication
 
     app = QApplication.instance() or QApplication([])
-    from gui.main_window import MainWindow
+    from seasheet.gui.main_window import MainWindow
 
     tmp = tempfile.mkdtemp()
     t0 = time.perf_counter()
@@ -106,7 +106,7 @@ def main(argv=None):
     print(f"| forced QWidget.repaint() of the whole window right after (nothing changed, caches warm; ms) | {statistics.median(full):.1f} | {max(full):.1f} | {len(full)} | - |")
     for parts in (3, 1):
         sel = [x for x in runs if x[0] == parts]
-        later = [x for x in sel if not (x is runs[0])]
+        later = [x for x in sel if x is not runs[0]]
         blocks = [x[2] for x in later] or [x[2] for x in sel]
         secs = [x[3] for x in sel]
         print(f"| longest GUI block, {parts} part(s), warm (ms) | {statistics.median(blocks):.0f} | {max(blocks):.0f} | "

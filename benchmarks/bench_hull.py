@@ -12,8 +12,9 @@ import statistics
 import time
 from pathlib import Path
 
-import engine
-from engine.model import Particulars
+from seasheet.engine.model import Particulars
+
+from seasheet import engine
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -22,9 +22,9 @@ import statistics
 import time
 
 import numpy as np
+import seasheet.engine.pipeline as pipeline
 
-import engine
-import engine.pipeline as pipeline
+from seasheet import engine
 
 
 def _cases():

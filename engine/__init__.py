@@ -1,6 +1,6 @@
 """SeaSheet engine: the public API of ``shared/API.md`` (re-exports only).
 
-Names are resolved lazily from the module that implements them, so ``import engine`` is cheap and a
+Names are resolved lazily from the module that implements them, so ``from seasheet import engine`` is cheap and a
 subpackage that is still being built does not break the others. ``engine`` never imports Qt.
 """
 
@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import importlib
 
-__version__ = "0.1.0"
+from .version import __version__
 
 # public name -> implementing module (relative to this package)
 _EXPORTS = {
@@ -65,7 +65,7 @@ def __getattr__(name: str):
     try:
         modname = _EXPORTS[name]
     except KeyError:
-        raise AttributeError(f"module 'engine' has no attribute {name!r}") from None
+        raise AttributeError(f"module 'seasheet.engine' has no attribute {name!r}") from None
     module = importlib.import_module(modname, __name__)
     value = module if name == "constants" else getattr(module, name)
     globals()[name] = value

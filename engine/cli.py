@@ -43,7 +43,7 @@ examples:
 
 
 def _parser() -> argparse.ArgumentParser:
-    import engine
+    from seasheet import engine
 
     ap = argparse.ArgumentParser(prog="seasheet", description="SeaSheet: ship motions in waves (headless commands).",
                                  epilog=EXIT_CODES_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -182,8 +182,9 @@ def _say(args, text: str) -> None:
 
 def _load(args):
     """(hull, project conditions or None, project options or None, source text)."""
-    import engine
-    from engine.hull import load_project
+    from seasheet.engine.hull import load_project
+
+    from seasheet import engine
 
     mass = {k: getattr(args, k) for k in ("KG", "GM", "LCG", "kxx", "kyy", "kzz", "rho") if getattr(args, k) is not None}
     if args.example:
@@ -213,7 +214,7 @@ def _load(args):
 def _must_exist(path, option):
     from pathlib import Path
 
-    import engine
+    from seasheet import engine
 
     if not Path(path).is_file():
         raise engine.InputError.single(option, path, "an existing file" + (" (it is a folder)" if Path(path).is_dir() else ""))
@@ -222,7 +223,7 @@ def _must_exist(path, option):
 def _conditions(args, project_cond):
     import numpy as np
 
-    import engine
+    from seasheet import engine
 
     prob = engine.errors.Problems()
     froude = args.froude if args.froude is not None else (project_cond.froude if project_cond else (DEFAULT_FROUDE,))
@@ -248,7 +249,7 @@ def _conditions(args, project_cond):
 def _options(args, project_opts):
     import dataclasses
 
-    import engine
+    from seasheet import engine
 
     opts = project_opts or engine.StripOptions()
     changes = {}
@@ -260,9 +261,9 @@ def _options(args, project_opts):
 
 
 def _check_outputs(args):
-    from engine.report import check_target
+    from seasheet.engine.report import check_target
 
-    import engine
+    from seasheet import engine
 
     prob = engine.errors.Problems()
     seen = {}
@@ -285,8 +286,9 @@ def _check_outputs(args):
 
 
 def _run(args, argv) -> int:
-    import engine
-    from engine import report
+    from seasheet.engine import report
+
+    from seasheet import engine
 
     _check_outputs(args)  # before any long computation
     hull, pcond, popts, source = _load(args)
@@ -386,7 +388,7 @@ def _print_table(c) -> None:
 
 def main(argv=None) -> int:
     """The ``seasheet`` command: parse ``argv`` (default sys.argv[1:]), run, return the exit code."""
-    import engine
+    from seasheet import engine
 
     argv = list(sys.argv[1:] if argv is None else argv)
     args = _parser().parse_args(argv)

@@ -101,7 +101,7 @@ class Particulars:
     kyy: float = _f("m", "Pitch radius of gyration about G", math.nan)
     kzz: float = _f("m", "Yaw radius of gyration about G", math.nan)
 
-    def validate(self) -> "Particulars":
+    def validate(self) -> Particulars:
         """Raise :class:`engine.InputError` listing every problem; return self when valid."""
         p = Problems()
         for name in ("L", "B", "d"):

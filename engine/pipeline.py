@@ -246,7 +246,8 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     if walls.x.size:
         if include:
             notes.append("an end station has an immersed section (transom or cut bulb), so the closed-end assumption "
-                         f"of seed 001 (50) does not hold: end terms included (end_terms={options.end_terms!r}): the Froude-Krylov "
+                         "of seed 001 (50) does not hold: end terms included "
+                         f"(end_terms={options.end_terms!r}): the Froude-Krylov "
                          "n1 terms of the closed body (sections and end walls; the walls alone are froude_krylov_ends) "
                          "and the transom terms of (50), (69) at the aft end")
         else:

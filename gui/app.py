@@ -1,4 +1,4 @@
-"""Start the SeaSheet window: ``run_gui(argv)`` (called by ``gui.launcher``)."""
+"""Start the SeaSheet window: ``run_gui(argv)`` (called by ``seasheet.gui.launcher``)."""
 
 from __future__ import annotations
 

@@ -12,9 +12,10 @@ from __future__ import annotations
 import importlib
 import math
 import warnings
+
 import numpy as np
 
-import engine
+from seasheet import engine
 
 
 class Unavailable(RuntimeError):
@@ -241,7 +242,7 @@ def strip_available() -> bool:
 def report_module():
     """``engine.report`` or :class:`Unavailable`."""
     try:
-        return importlib.import_module("engine.report")
+        return importlib.import_module("seasheet.engine.report")
     except ImportError as exc:
         raise Unavailable(f"engine.report is not available yet ({exc})") from None
 
@@ -259,7 +260,7 @@ def _report_fn(kind: str):
             return fn
     for sub in ("excel", "json_csv", "jsonio", "csvio", "export"):
         try:
-            m = importlib.import_module(f"engine.report.{sub}")
+            m = importlib.import_module(f"seasheet.engine.report.{sub}")
         except ImportError:
             continue
         for n in names:

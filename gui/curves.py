@@ -16,8 +16,8 @@ Normalisations at the "seed non-dimensional" switch:
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Callable
 
 import numpy as np
 
@@ -201,14 +201,20 @@ TABS: dict[str, tuple[PlotSpec, ...]] = {
     "Forces": (
         PlotSpec("E3S", "E3S heave scattering", "F", _methods(_scat, 2) + (Series("formula", FORM, _f("E3S"), "dash", 1),), True),
         PlotSpec("E5S", "E5S pitch scattering", "M", _methods(_scat, 4) + (Series("formula", FORM, _f("E5S"), "dash", 1),), True),
-        PlotSpec("E3FK", "Froude-Krylov heave", "F", (Series("strip", STRIP, _fk(2), "solid", 0), Series("formula", FORM, _f("E3FK"), "dash", 1)), True),
-        PlotSpec("E5FK", "Froude-Krylov pitch", "M", (Series("strip", STRIP, _fk(4), "solid", 0), Series("formula", FORM, _f("E5FK"), "dash", 1)), True),
+        PlotSpec("E3FK", "Froude-Krylov heave", "F", (Series("strip", STRIP, _fk(2), "solid", 0),
+                                                      Series("formula", FORM, _f("E3FK"), "dash", 1)), True),
+        PlotSpec("E5FK", "Froude-Krylov pitch", "M", (Series("strip", STRIP, _fk(4), "solid", 0),
+                                                      Series("formula", FORM, _f("E5FK"), "dash", 1)), True),
         PlotSpec("E3", "total heave force", "F", _methods(_exc, 2) + (Series("formula", FORM, _f("E3"), "dash", 1),), True),
         PlotSpec("E5", "total pitch moment", "M", _methods(_exc, 4) + (Series("formula", FORM, _f("E5"), "dash", 1),), True),
     ),
     "Motions": (
-        PlotSpec("heave", "heave RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 2), "solid", 0), Series("strip NSM", STRIP, _rao("nsm", 2), "dashdot", 2), Series("formula", FORM, _f("rao_heave"), "dash", 1)), True),
-        PlotSpec("pitch", "pitch RAO", "R", (Series("strip EXACT", STRIP, _rao("exact", 4), "solid", 0), Series("strip NSM", STRIP, _rao("nsm", 4), "dashdot", 2), Series("formula", FORM, _f("rao_pitch"), "dash", 1)), True),
+        PlotSpec("heave", "heave RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 2), "solid", 0),
+                                          Series("strip NSM", STRIP, _rao("nsm", 2), "dashdot", 2),
+                                          Series("formula", FORM, _f("rao_heave"), "dash", 1)), True),
+        PlotSpec("pitch", "pitch RAO", "R", (Series("strip EXACT", STRIP, _rao("exact", 4), "solid", 0),
+                                          Series("strip NSM", STRIP, _rao("nsm", 4), "dashdot", 2),
+                                          Series("formula", FORM, _f("rao_pitch"), "dash", 1)), True),
         PlotSpec("surge", "surge RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 0), "solid", 0),), True),
         PlotSpec("sway", "sway RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 1), "solid", 0),), True),
         PlotSpec("roll", "roll RAO", "R", (Series("strip EXACT", STRIP, _rao("exact", 3), "solid", 0),), True),

@@ -48,8 +48,9 @@ def project_doc(project, gui: dict) -> dict:
 
 def save_project(path, doc: dict) -> Path:
     """Atomic write through engine.report.atomic_write_text (temporary file, fsync, rename)."""
-    import engine
-    from engine import report
+    from seasheet.engine import report
+
+    from seasheet import engine
 
     try:
         return Path(report.atomic_write_text(path, json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False) + "\n",
@@ -60,7 +61,7 @@ def save_project(path, doc: dict) -> Path:
 
 def load_project(path):
     """``(document, engine.Project)``; any defect raises ProjectError and nothing is changed."""
-    import engine
+    from seasheet import engine
 
     p = Path(path)
     try:

@@ -19,7 +19,7 @@ def _has_display() -> bool:
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and (argv[0] in HEADLESS or argv[0] in ("-h", "--help", "--version")):
-        from engine import cli
+        from seasheet.engine import cli
 
         return cli.main(argv)
     if not _has_display():
@@ -32,7 +32,7 @@ def main(argv=None) -> int:
             file=sys.stderr,
         )
         return 2
-    from gui.app import run_gui
+    from seasheet.gui.app import run_gui
 
     return run_gui(argv)
 

@@ -19,10 +19,24 @@ from pathlib import Path
 import numpy as np
 from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import (QComboBox, QFileDialog, QHBoxLayout, QLabel, QMainWindow, QMessageBox, QProgressBar,
-                               QPushButton, QSplitter, QStackedWidget, QTabWidget, QToolBar, QVBoxLayout, QWidget)
+from PySide6.QtWidgets import (
+    QComboBox,
+    QFileDialog,
+    QHBoxLayout,
+    QLabel,
+    QMainWindow,
+    QMessageBox,
+    QProgressBar,
+    QPushButton,
+    QSplitter,
+    QStackedWidget,
+    QTabWidget,
+    QToolBar,
+    QVBoxLayout,
+    QWidget,
+)
 
-import engine
+from seasheet import engine
 
 from . import bridge, curves, files
 from .models import GridOffsetsModel, OffsetsModel, RecordModel, grid_to_points, parse_float, points_to_grid
@@ -848,7 +862,8 @@ class MainWindow(QMainWindow):
                     if s.side == curves.FORM and fx is not None:
                         y = curves.formula_series(s, self.formula[1], len(fx), self.formula_notes)
                         if y is not None:
-                            y = curves.normalise(y, spec.quantity, self.formula[2], self.formula[0], nondim and not (spec.complex_ and cmode == "phase"))
+                            plain = nondim and not (spec.complex_ and cmode == "phase")
+                            y = curves.normalise(y, spec.quantity, self.formula[2], self.formula[0], plain)
                             y = curves.complex_part(y, cmode)
                             x = fx
                             has_f = has_f or bool(np.isfinite(y).any())

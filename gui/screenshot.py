@@ -1,4 +1,6 @@
-"""Grab the real window with the example's results: ``xvfb-run -s "-screen 0 1600x1000x24" python3 -m gui.screenshot docs/screenshot.png``.
+"""Grab the real window with the example's results.
+
+``xvfb-run -s "-screen 0 1600x1000x24" python3 -m seasheet.gui.screenshot docs/screenshot.png``.
 
 Opens the main window as ``seasheet`` does (modified Wigley at first start, settings in a temporary
 folder so the user's are untouched), runs strip theory for the default conditions in the worker, waits

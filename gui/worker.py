@@ -17,7 +17,7 @@ import time
 
 from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
 
-import engine
+from seasheet import engine
 
 
 class StripWorker(QObject):

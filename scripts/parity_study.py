@@ -20,7 +20,7 @@ import warnings
 
 import numpy as np
 
-import engine
+from seasheet import engine
 
 LAMBDAS = [0.5, 0.7, 1.0, 1.5]
 QUANTITIES = ("A33", "A55", "B33", "B55", "E3S", "E5S", "E3FK", "E5FK", "rao_heave", "rao_pitch")
@@ -51,9 +51,8 @@ def own_waterline_scattering(hull, cmp):
     stations. Returns E3S/(ρgζ_aBL), E5S/(ρgζ_aBL²) in the engine convention on the comparison grid.
     """
     from scipy.integrate import simpson
-
-    from engine.formulas.froude_krylov import beam_factor
-    from engine.formulas.scattering import f_scattering
+    from seasheet.engine.formulas.froude_krylov import beam_factor
+    from seasheet.engine.formulas.scattering import f_scattering
 
     p = hull.particulars
     f = cmp.formulas
@@ -232,7 +231,7 @@ def write(out, conds, rows, tables, timing, n_sections, elapsed):
     lines = [
         "# Parity study: seed 000's formulas against the strip engine",
         "",
-        f"Recorded {_dt.datetime.now(_dt.timezone.utc):%Y-%m-%d %H:%M} UTC by `python3 scripts/parity_study.py` "
+        f"Recorded {_dt.datetime.now(_dt.UTC):%Y-%m-%d %H:%M} UTC by `python3 scripts/parity_study.py` "
         f"(Python {platform.python_version()}, numpy {np.__version__}, {platform.machine()}, 2 shared cores; "
         f"{elapsed:.0f} s in all). Strip: `engine.solve_strip`, default StripOptions (end_terms 'include': immersed "
         f"end walls and transom terms), {n_sections} sections for the "
@@ -279,7 +278,7 @@ def write(out, conds, rows, tables, timing, n_sections, elapsed):
               "| E5S Fn 0 | E5S Fn 0 own waterline | E5S Fn 0.15 | E5S Fn 0.15 own waterline |",
               "|---|---|---|---|---|---|---|---|---|"]
     dcols = {q: [[] for _ in range(4)] for q in ("E3S", "E5S")}
-    for name, p, r in rows:
+    for name, _p, r in rows:
         cells = []
         for q in ("E3S", "E5S"):
             for j, v in enumerate(r["diag"][q]):

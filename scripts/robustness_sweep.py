@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 
-import engine
+from seasheet import engine
 
 S175 = Path(__file__).resolve().parents[1] / ".." / "shared" / "data" / "s175_offsets.csv"
 SIGN = np.array([1, -1, 1, -1, 1, -1])  # port/starboard mirror: sway, roll, yaw flip

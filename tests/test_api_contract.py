@@ -16,9 +16,9 @@ import warnings
 
 import numpy as np
 import pytest
+from seasheet.engine import constants
 
-import engine
-from engine import constants
+from seasheet import engine
 
 OPTS = engine.StripOptions(n_panels=10)
 
@@ -42,7 +42,7 @@ def _params(func):
 def test_public_name_importable(name):
     assert name in engine.__all__
     assert getattr(engine, name) is not None
-    exec(f"from engine import {name}", {})
+    exec(f"from seasheet.engine import {name}", {})
 
 
 def test_signatures_as_written_in_api_md():
@@ -114,7 +114,7 @@ def test_input_error_problems_unpack_as_triples():
         engine.Conditions(froude=2.0)
     field, value, allowed = ei.value.problems[0]
     assert (field, value) == ("froude", 2.0) and allowed
-    for f, v, a in ei.value.problems:  # attribute access keeps working beside the triples
+    for f, _v, a in ei.value.problems:  # attribute access keeps working beside the triples
         assert isinstance(f, str) and isinstance(a, str)
     assert ei.value.problems[0].field == "froude"
 

@@ -15,14 +15,15 @@ def test_no_gui_import_in_engine_sources():
 
 
 def test_importing_engine_loads_no_qt():
-    code = "import sys, engine, engine.model, engine.errors; print(any(m.startswith(('PySide6','pyqtgraph','gui')) for m in sys.modules))"
+    code = "import sys; from seasheet import engine; import seasheet.engine.model, seasheet.engine.errors; print(any(m.startswith(('PySide6','pyqtgraph','seasheet.gui')) for m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 
 
 def test_unknown_public_name_is_an_attribute_error():
-    import engine
     import pytest
+
+    from seasheet import engine
 
     with pytest.raises(AttributeError):
         engine.no_such_name  # noqa: B018

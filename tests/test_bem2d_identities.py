@@ -4,13 +4,13 @@ import math
 
 import numpy as np
 import pytest
+from seasheet.engine import constants
+from seasheet.engine.bem2d import Section, solve_batch, solve_section
+from seasheet.engine.bem2d.influence import rankine_segment, wave_fc_fs, wave_geometry
+from seasheet.engine.bem2d.kochin import diffraction_sources, panel_exp_integrals
+from seasheet.engine.geometry import PanelSet
 
-import engine
-from engine import constants
-from engine.bem2d import Section, solve_batch, solve_section
-from engine.bem2d.influence import rankine_segment, wave_fc_fs, wave_geometry
-from engine.bem2d.kochin import diffraction_sources, panel_exp_integrals
-from engine.geometry import PanelSet
+from seasheet import engine
 
 G = constants.G
 
@@ -203,7 +203,7 @@ def test_antisymmetric_irregular_frequency_is_removed():
 def test_heave_stays_smooth_where_the_free_surface_rows_switch_on(monkeypatch):
     # the interior rows ramp in between 0.5 and 0.75 of the first irregular K (here K b 0.86-1.28):
     # no step in the curves; a hard switch at 0.75 leaves one of about 1e-4 in A and 7e-4 in B
-    import engine.bem2d.solver as solver
+    import seasheet.engine.bem2d.solver as solver
 
     sec = Section.rectangle(1.0, 1.0, 30)
     Kb = np.linspace(0.75, 1.4, 66)
@@ -233,7 +233,7 @@ def test_batch_equals_single_sections_and_degenerate_rows():
     K = np.array([0.5, 2.0, 11.0])
     k0, beta = np.array([0.4, 1.5, 9.0]), np.radians([150.0, 90.0, 20.0])
     sol = solve_batch(pn, K, k0=k0, beta=beta)
-    for i, single in ((0, s1), (2, s2)):
+    for i, _single in ((0, s1), (2, s2)):
         one = PanelSet(x=np.zeros(1), y=y[i:i + 1], z=z[i:i + 1], nx=nx[i:i + 1], degenerate=np.zeros(1, bool))
         ref = solve_batch(one, K, k0=k0, beta=beta)
         for name in ("phi", "phi7c", "phi7s", "added_mass", "damping", "kochin", "kochin7", "kochin7_nsm"):
@@ -245,7 +245,7 @@ def test_batch_equals_single_sections_and_degenerate_rows():
 
 def test_frequency_chunks_stitch_and_groups_mix(monkeypatch):
     # entries below, inside and above the free-surface-row ramp and K = inf, solved in chunks of one
-    import engine.bem2d.solver as solver
+    import seasheet.engine.bem2d.solver as solver
 
     pn = Section.lewis(0.1, -0.05, 1.0, 16).panels()
     K = np.array([0.3, 1.2, 2.5, np.inf, 0.9, 6.0])

@@ -2,11 +2,10 @@
 
 import numpy as np
 import pytest
+import seasheet.engine.bem2d.influence as influence
 from scipy import integrate, special
-
-import engine.bem2d.influence as influence
-from engine.bem2d.influence import rankine_segment, wave_fc_fs, wave_geometry
-from engine.bem2d.kochin import panel_exp_integrals, panel_normal_exp
+from seasheet.engine.bem2d.influence import rankine_segment, wave_fc_fs, wave_geometry
+from seasheet.engine.bem2d.kochin import panel_exp_integrals, panel_normal_exp
 
 
 def _fc_fs_quadrature(X, Y, K):
@@ -113,8 +112,8 @@ def test_exp_panel_integrals_f_g_h_e():
 
 
 def test_fused_and_numpy_assembly_agree(monkeypatch):
-    from engine.bem2d import Section
-    from engine.bem2d.solver import _Prepared
+    from seasheet.engine.bem2d import Section
+    from seasheet.engine.bem2d.solver import _Prepared
 
     a = Section.lewis(0.15, -0.05, 1.0, 16)
     b = Section.semicircle(0.7, 16)

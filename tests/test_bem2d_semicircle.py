@@ -16,9 +16,8 @@ used). The series is converged to about 1e-4 (checked below by halving M).
 
 import numpy as np
 import pytest
-
-from engine import constants
-from engine.bem2d import Section, solve_section
+from seasheet.engine import constants
+from seasheet.engine.bem2d import Section, solve_section
 
 EULER = 0.57721566490153286060651209  # Euler's constant (mathematics)
 
@@ -46,7 +45,7 @@ def ursell_heave(Ka, M=120, nq=None):
     dH1, dH2 = -1.0 / z1 - K * H1, -1.0 / z2 - K * H2  # H' = −1/ζ' − K H
     src = -(H1 + H2)
     src_x, src_y = -(-1j * dH1 + 1j * dH2), -(dH1 + dH2)
-    vals, dnorm = [src], [x * src_x + y * src_y]  # ∂/∂r = sin θ ∂x + cos θ ∂y on r = 1
+    dnorm = [x * src_x + y * src_y]  # ∂/∂r = sin θ ∂x + cos θ ∂y on r = 1
     inv = 1.0 / (y + 1j * x)
     pw = np.cumprod(np.broadcast_to(inv[:, None], (nq, 2 * M + 1)), axis=1)  # pw[:, n-1] = ζ^{−n}
     m = np.arange(1, M + 1)

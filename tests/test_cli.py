@@ -10,11 +10,11 @@ import warnings
 import numpy as np
 import openpyxl
 import pytest
-
-import engine
-from engine import cli, report
-from engine.model import Progress
+from seasheet.engine import cli, report
+from seasheet.engine.model import Progress
 from test_report_excel import XLSX_REL, FakeStrip, _columns
+
+from seasheet import engine
 
 SMALL_STRIP = ["--sections", "20", "--panels", "12"]
 
@@ -237,9 +237,9 @@ def test_tty_progress_overwrites_one_line():
 
 
 def test_console_script_routes_run(tmp_path):
-    """The installed entry point (gui.launcher) hands `run` to engine.cli without touching Qt."""
+    """The installed entry point (seasheet.gui.launcher) hands `run` to engine.cli without touching Qt."""
     out = tmp_path / "r.json"
-    code = ("import sys; from gui.launcher import main; rc = main(['run', '--example', 'box', '--method', "
+    code = ("import sys; from seasheet.gui.launcher import main; rc = main(['run', '--example', 'box', '--method', "
             f"'formulas', '--wavelengths', '1', '--json', {str(out)!r}, '-q']); "
             "print(rc, any(m.startswith('PySide6') for m in sys.modules))")
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)

@@ -5,7 +5,7 @@ import warnings
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 
 def _strip_available():
@@ -108,7 +108,7 @@ def test_compare_accepts_particulars_by_synthesising_a_hull():
 def test_beam_sea_formula_fed_by_the_strip_coefficients(wigley_cmp):
     # seed 000 (4.15) (Fig. 4.3): the beam-sea scattering force from K·A33/(ρBL), K·B33/(ρBLω_e),
     # here with the strip's A33, B33, set against the strip's own E3S
-    from engine.formulas.scattering import scattering_beam_sea
+    from seasheet.engine.formulas.scattering import scattering_beam_sea
 
     hull, c, strip, cmp = wigley_cmp
     p, f = hull.particulars, cmp.formulas
@@ -131,5 +131,5 @@ def test_public_compare_stays_the_function_after_importing_its_module():
     # engine.compare to the module on import and break engine.compare(...) for everyone after
     import importlib
 
-    importlib.import_module("engine.comparison")
+    importlib.import_module("seasheet.engine.comparison")
     assert callable(engine.compare) and engine.compare.__name__ == "compare"

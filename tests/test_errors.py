@@ -2,14 +2,14 @@
 
 import pytest
 
-import engine
+from seasheet import engine
 
 
 def test_problems_unpack_as_triples_and_keep_attributes():
     with pytest.raises(engine.InputError) as info:
         engine.Conditions(froude=-1, headings_deg=float("nan"), wavelength_ratios=0)
     fields = []
-    for field, value, allowed in info.value.problems:
+    for field, _value, allowed in info.value.problems:
         fields.append(field)
         assert isinstance(allowed, str) and allowed
     assert fields == ["froude", "headings_deg", "wavelength_ratios"]

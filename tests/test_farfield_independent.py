@@ -21,7 +21,7 @@ import pytest
 from scipy.integrate import quad, quad_vec
 from scipy.interpolate import CubicSpline
 
-import engine
+from seasheet import engine
 
 # -------------------------------------------------------------------------------------------------
 # independent implementation (SI throughout: x in m, k in 1/m; C(k) in m, as seed 001 (179) notes)
@@ -400,7 +400,6 @@ def test_sign_conventions_oblique_short_waves(run):
     # source: API.md signs; β 135° waves come from the port bow and travel to starboard: the reflected
     # momentum pushes the ship to starboard (Ȳ > 0) and, reflected mostly on the port forebody, turns the
     # bow to starboard (N̄ > 0: Faltinsen's asymptote gives N' = +0.16); head seas: Ȳ = N̄ = 0
-    ki = run.kochin_inputs
     Y, N = engine_nd(run, "exact", "fixed")[1:]
     for fn in (0.0, 0.15, 0.2):
         for lam in (0.15, 0.2, 0.3):

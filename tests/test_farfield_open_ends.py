@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from seasheet.engine.farfield import FarFieldOptions, steady_forces_all
 
-import engine
-from engine.farfield import FarFieldOptions, steady_forces_all
+from seasheet import engine
 
 OPTS = engine.StripOptions(n_panels=10)
 COND = engine.Conditions(froude=[0.0, 0.2], headings_deg=[180.0, 110.0], wavelength_ratios=[0.4, 1.0])
@@ -98,7 +98,7 @@ def test_open_end_is_a_per_condition_decision(runs):
 
 
 def test_long_condition_lists_in_notes_are_runs():
-    from engine.farfield.steady import _which
+    from seasheet.engine.farfield.steady import _which
 
     ok = np.ones(40, bool)
     m = ok.copy()

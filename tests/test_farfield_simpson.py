@@ -3,9 +3,8 @@
 import mpmath as mp
 import numpy as np
 import pytest
-
-from engine import InputError
-from engine.farfield.simpson import SMALL_KH, Panels, simpson_exp, simpson_exp_weights
+from seasheet.engine import InputError
+from seasheet.engine.farfield.simpson import SMALL_KH, Panels, simpson_exp, simpson_exp_weights
 
 mp.mp.dps = 30
 

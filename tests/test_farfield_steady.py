@@ -12,12 +12,11 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad_vec
-
-from engine import InputError
-from engine.farfield import FarFieldOptions, KochinInputs, steady_forces
-from engine.farfield.kochin3d import kochin_functions, source_strengths
-from engine.farfield.simpson import simpson_exp
-from engine.farfield.steady import steady_forces_all
+from seasheet.engine import InputError
+from seasheet.engine.farfield import FarFieldOptions, KochinInputs, steady_forces
+from seasheet.engine.farfield.kochin3d import kochin_functions, source_strengths
+from seasheet.engine.farfield.simpson import simpson_exp
+from seasheet.engine.farfield.steady import steady_forces_all
 
 L, B, G = 2.0, 0.3, 9.81
 A = L / 2

@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-import engine
 from test_strip_reference import FIG6_FORCES, assert_fig6, fig6_numbers
+
+from seasheet import engine
 
 
 @pytest.fixture(scope="module")

@@ -12,7 +12,7 @@ import warnings
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 L, B, D = 10.0, 2.0, 0.5
 COND = engine.Conditions(froude=[0.0, 0.2], headings_deg=[180.0, 150.0, 120.0, 90.0, 30.0],
@@ -85,7 +85,7 @@ def test_box_end_walls_part_reported_beside():
 
 def test_box_fk_matches_strip_engine():
     try:
-        from engine import solve_strip  # noqa: F401
+        from seasheet.engine import solve_strip  # noqa: F401
     except (ImportError, AttributeError):
         pytest.skip("engine.solve_strip not available yet")
     hull = engine.box_hull(L, B, D, n_sections=40, OG=0.25, kyy=0.25 * L, rho=1025.0)

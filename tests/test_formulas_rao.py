@@ -5,10 +5,10 @@ import warnings
 
 import numpy as np
 import pytest
+from seasheet.engine.formulas import rao as rao_mod
+from seasheet.engine.formulas import restoring as rest_mod
 
-import engine
-from engine.formulas import rao as rao_mod
-from engine.formulas import restoring as rest_mod
+from seasheet import engine
 
 WIGLEY = dict(L=2.0, B=0.3, d=0.125, Cb=0.56073, Cw=0.69333, xf=0.0, OG=0.0404, GML=2.05199, kyy=0.496)
 
@@ -23,10 +23,10 @@ def test_restoring_by_hand():
     # C33 = ρgA_W, C35 = C53 = -ρgA_W x_f, C55 = ρg∇GM_L + ρgA_W x_f² (seed 001 (88), (103) at G)
     p = engine.Particulars(L=100.0, B=20.0, d=5.0, Cb=0.6, Cw=0.75, xf=-1.5, OG=1.0, GML=120.0, kyy=25.0)
     r = rest_mod.restoring(p, 1025.0, 9.81)
-    aw, vol = 0.75 * 2000.0, 0.6 * 10000.0  # 1500 m², 6000 m³
-    assert r.C33 == pytest.approx(1025 * 9.81 * 1500, rel=1e-15)
-    assert r.C35 == r.C53 == pytest.approx(1025 * 9.81 * 1500 * 1.5, rel=1e-15)
-    assert r.C55 == pytest.approx(1025 * 9.81 * (6000 * 120 + 1500 * 2.25), rel=1e-15)
+    aw, vol = 0.75 * 2000.0, 0.6 * 10000.0  # Cw·L·B = 1500 m², Cb·L·B·d = 6000 m³
+    assert r.C33 == pytest.approx(1025 * 9.81 * aw, rel=1e-15)
+    assert r.C35 == r.C53 == pytest.approx(1025 * 9.81 * aw * 1.5, rel=1e-15)
+    assert r.C55 == pytest.approx(1025 * 9.81 * (vol * 120 + aw * 2.25), rel=1e-15)
     assert r.assumptions == ()
 
 

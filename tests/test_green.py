@@ -14,13 +14,12 @@ from pathlib import Path
 import mpmath
 import numpy as np
 import pytest
+import seasheet.engine.bem2d.green as green
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy import integrate
-
-from engine import InputError
-import engine.bem2d.green as green
-from engine.bem2d.green import exp_e1
+from seasheet.engine import InputError
+from seasheet.engine.bem2d.green import exp_e1
 
 REF = Path(__file__).parent / "reference" / "green_reference.csv"
 RTOL = 1e-10  # the accuracy target (relative to mpmath)

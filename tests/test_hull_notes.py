@@ -6,12 +6,10 @@ only thresholds are the documented ones (GM < 0, |LCG − LCB| > 0.1 % of L).
 
 from __future__ import annotations
 
-import json
-
 import pytest
+from seasheet.engine.hull.hull import LCG_LCB_TOL
 
-import engine
-from engine.hull.hull import LCG_LCB_TOL
+from seasheet import engine
 
 
 def _has(hull, text):

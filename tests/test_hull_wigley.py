@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 
 @pytest.mark.parametrize("L,B,d", [(2.0, 0.3, 0.125), (175.0, 25.4, 9.5), (1.0, 0.5, 0.05), (3.0, 0.6, 0.1875)])

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 
 def test_mass_properties_from_any_one_vertical_position():

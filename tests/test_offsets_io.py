@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.integrate import simpson
 
-import engine
+from seasheet import engine
 
 
 def _wigley_rows(n_x=41, n_z=31, T=0.125, top=0.15):

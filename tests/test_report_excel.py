@@ -12,11 +12,10 @@ import math
 import numpy as np
 import openpyxl
 import pytest
+from seasheet.engine import report
+from seasheet.engine.report import excel
 
-import engine
-from engine import report
-from engine.report import excel
-
+from seasheet import engine
 
 # ------------------------------------------------------------------------------ stand-in results
 
@@ -336,8 +335,8 @@ def test_comparisons_follow_engine_compare_pairing():
     import subprocess
     import sys
 
-    code = ("import numpy as np, engine\n"
-            "from engine import report\n"
+    code = ("import numpy as np\nfrom seasheet import engine\n"
+            "from seasheet.engine import report\n"
             "h = engine.example_hull('modified-wigley')\n"
             "c = engine.Conditions(froude=0.1, headings_deg=180, wavelength_ratios=[0.5, 1.0])\n"
             "import warnings; warnings.simplefilter('ignore', engine.RangeWarning)\n"
@@ -345,7 +344,7 @@ def test_comparisons_follow_engine_compare_pairing():
             "rc = report.build_content(h, c, formula=fr)\n"
             "assert callable(engine.compare), engine.compare\n"
             "x5 = [k for k in rc.comparisons if k.symbol == 'X5'][0]\n"
-            "from engine.comparison import plain_scale\n"
+            "from seasheet.engine.comparison import plain_scale\n"
             "k0 = fr.omega ** 2 / fr.g\n"
             "np.testing.assert_allclose(x5.formula, np.abs(fr.rao_pitch) * plain_scale('rao_pitch', L=h.particulars.L,"
             " B=h.particulars.B, rho=fr.rho, g=fr.g, k0=k0), rtol=1e-12)\n")

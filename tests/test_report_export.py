@@ -7,8 +7,7 @@ import math
 
 import numpy as np
 import pytest
-
-from engine import report
+from seasheet.engine import report
 from test_report_excel import fake_content  # the stand-in results (same folder)
 
 

@@ -10,10 +10,10 @@ import subprocess
 import warnings
 
 import pytest
-
-import engine
-from engine import report
+from seasheet.engine import report
 from test_report_excel import fake_content
+
+from seasheet import engine
 
 SOFFICE = shutil.which("soffice") or shutil.which("libreoffice")
 pytestmark = pytest.mark.skipif(SOFFICE is None, reason="LibreOffice (soffice/libreoffice) is not installed")
@@ -54,7 +54,7 @@ def test_libreoffice_converts_the_report_to_pdf(tmp_path):
 @pytest.mark.slow
 def test_the_done_command_report_opens_in_libreoffice(tmp_path, capsys):
     """`seasheet run --example modified-wigley --xlsx report.xlsx` (issue 7's 'done when'), real engines."""
-    from engine import cli
+    from seasheet.engine import cli
 
     xlsx = tmp_path / "report.xlsx"
     code = cli.main(["run", "--example", "modified-wigley", "--xlsx", str(xlsx)])

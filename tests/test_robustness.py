@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 OPTS = engine.StripOptions(n_panels=10)
 MIRROR = np.array([1, -1, 1, -1, 1, -1])  # port/starboard: sway, roll, yaw flip sign
@@ -425,8 +425,7 @@ def test_panel_exp_integrals_short_waves_underflow_cleanly():
     # underflows and (e^{wD} − 1)/(wD) overflowed, 0·∞ → NaN and RuntimeWarnings. Reference: the closed
     # forms f = D e^{c0} φ1(wD), g = D e^{c0} (η0 φ1 + Δη φ2), h likewise, evaluated in mpmath (dps 30)
     import mpmath as mp
-
-    from engine.bem2d.kochin import panel_exp_integrals
+    from seasheet.engine.bem2d.kochin import panel_exp_integrals
 
     mp.mp.dps = 30
     y = np.array([[0.0, 0.02, 0.05, 0.15, 0.15]])

@@ -11,10 +11,10 @@ import math
 
 import numpy as np
 import pytest
+from seasheet.engine.bem2d import solve_batch
+from seasheet.engine.strip import exciting, radiation, section_data
 
-import engine
-from engine.bem2d import solve_batch
-from engine.strip import exciting, radiation, section_data
+from seasheet import engine
 
 LONG = [40.0, 80.0]
 
@@ -186,7 +186,7 @@ def test_box_froude_krylov_equals_the_closed_body_pressure_integral():
 def test_closed_body_n1_terms_by_two_quadratures():
     # the section-area integrals of the closed-body n1 terms: by Gauss's theorem on the panels (production)
     # and by a fan of triangles, 4 × 4 Gauss each (sections.area_quadrature), on the S-175 (bulb and transom)
-    from engine.strip.sections import area_quadrature
+    from seasheet.engine.strip.sections import area_quadrature
 
     hull = engine.example_hull("s175")
     panels = hull.panels(30)

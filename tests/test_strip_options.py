@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+import seasheet.engine.farfield as farfield
 
-import engine
-import engine.farfield as farfield
+from seasheet import engine
 
 
 @pytest.fixture(scope="module")
@@ -48,7 +48,7 @@ def test_spacing_options_converge_to_the_same_answer(hull):
 
 
 def test_irregular_switch_reaches_the_solver(hull, monkeypatch):
-    import engine.pipeline as pipeline
+    import seasheet.engine.pipeline as pipeline
 
     seen = []
     inner = pipeline._solve_batch()
@@ -86,7 +86,7 @@ def test_steady_forces_delegate_to_the_far_field(hull, monkeypatch):
 
 def test_singular_motion_equations_become_a_listed_failure(hull, monkeypatch):
     # a condition whose motion solve comes back non-finite is NaN everywhere with its reason (STYLE habit 6)
-    import engine.pipeline as pipeline
+    import seasheet.engine.pipeline as pipeline
 
     real = pipeline.solve_motions
 

@@ -14,11 +14,11 @@ import types
 
 import numpy as np
 import pytest
+import seasheet.engine.pipeline as pipeline
 from scipy import special
+from seasheet.engine.strip import radiation, section_data
 
-import engine
-import engine.pipeline as pipeline
-from engine.strip import radiation, section_data
+from seasheet import engine
 
 # --------------------------------------------------------------------------------------------------
 # a plain reference 2D solver (fulfils the solve_batch contract for phi, phi7c, phi7s)

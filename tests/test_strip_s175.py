@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 
 @pytest.fixture(scope="module")

@@ -31,7 +31,7 @@ Accuracy: at most 4.1e-12 relative to mpmath over the whole plane (tests/test_gr
 Speed: about 23-25 ns per point single-threaded (CPU time), see benchmarks/green.md.
 
 The kernels are numba functions compiled on the first call (cache=True: later processes load them
-from engine/bem2d/__pycache__). They are compiled without fastmath: with FMA contraction allowed,
+from seasheet.engine/bem2d/__pycache__). They are compiled without fastmath: with FMA contraction allowed,
 LLVM contracted the threaded and the single-thread loops differently and their results differed in
 the last bit on a fresh compile (so a value depended on its batch size); plain IEEE arithmetic makes
 every compiled caller agree exactly, for about 10 % of the kernel's time (benchmarks/review_cleanup.md).

@@ -23,7 +23,7 @@ class Section:
     """(N+1,) depths of the nodes below the waterline, m, z ≥ 0, z[-1] = 0."""
 
     @classmethod
-    def from_points(cls, y, z) -> "Section":
+    def from_points(cls, y, z) -> Section:
         """A section from its node coordinates, keel (y = 0) to waterline (z = 0); raises InputError on bad input.
 
         Points given waterline to keel are reversed; a keel half-breadth or waterline depth within
@@ -64,7 +64,7 @@ class Section:
         return cls(y=y, z=z)
 
     @classmethod
-    def semicircle(cls, radius, n_panels) -> "Section":
+    def semicircle(cls, radius, n_panels) -> Section:
         """A half-immersed circle of the given radius, n_panels equal panels on the half contour."""
         p = Problems()
         if not (isinstance(radius, (int, float)) and math.isfinite(radius) and radius > 0):
@@ -78,7 +78,7 @@ class Section:
         return cls(y=y, z=z)
 
     @classmethod
-    def rectangle(cls, half_breadth, draft, n_panels) -> "Section":
+    def rectangle(cls, half_breadth, draft, n_panels) -> Section:
         """A rectangle of half-breadth b and draught d; panels of equal length on bottom and side."""
         p = Problems()
         for name, v in (("half_breadth", half_breadth), ("draft", draft)):
@@ -97,7 +97,7 @@ class Section:
         return cls(y=y, z=z)
 
     @classmethod
-    def lewis(cls, a1, a3, scale, n_panels) -> "Section":
+    def lewis(cls, a1, a3, scale, n_panels) -> Section:
         """A Lewis form y + iz = M(ζ + a1/ζ + a3/ζ³) on the unit circle; b = M(1+a1+a3), d = M(1−a1+a3)."""
         t = np.linspace(0.5 * np.pi, 0.0, int(n_panels) + 1)  # keel (θ = π/2) to waterline (θ = 0)
         zeta = np.exp(1j * t)

@@ -65,7 +65,7 @@ class FarFieldOptions:
     cutoff_kL: float = 40.0 * math.pi
     """Cut-off wave number times L (only with ``end_treatment="cutoff"``): 40π is a longitudinal wavelength of L/20."""
 
-    def validate(self) -> "FarFieldOptions":
+    def validate(self) -> FarFieldOptions:
         p = Problems()
         for name, lo in (("n_theta", 4), ("n_fourier", 4), ("n_gauss_panel", 2)):
             v = getattr(self, name)
@@ -262,7 +262,8 @@ def _layout(w: _Waves, opts: FarFieldOptions, k_far: float = math.inf, cut=None)
     Slots: [finite range k2..k3 | range 1: −∞..k1 | range 4: k4..∞ (τ < 1/4) or 2: k2..∞ (τ > 1/4)];
     unused slots get weight 0. Also the tail wave numbers ν of slots 1 and 2 (NaN when no tail).
     Where ``cut`` (n,) bool (the cut-off treatment of that condition; default: ``end_treatment="cutoff"``)
-    the semi-infinite ranges stop at |k| = k_c, carry the full integrand and no Fourier tail. A semi-infinite range that starts beyond ``k_far`` (U → 0, where
+    the semi-infinite ranges stop at |k| = k_c, carry the full integrand and no Fourier tail. A semi-infinite
+    range that starts beyond ``k_far`` (U → 0, where
     k1 → −∞ and k4 → ∞) is dropped: the piecewise-quadratic Q has no content there.
     """
     if cut is None:
@@ -668,7 +669,7 @@ def _tails(panels, nu, Dq, Dm, Rq, Rm, ell, meth, free, opts: FarFieldOptions):
     return out
 
 
-_CACHE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+_CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
 def steady_forces_all(inputs: KochinInputs, rho: float | None = None, options: FarFieldOptions | None = None):

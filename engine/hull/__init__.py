@@ -111,7 +111,8 @@ def load_hull(path, *, draft=None, KG=None, LCG=None, kxx=None, kyy=None, kzz=No
     header's ``Lpp=``; ``x_positive`` ``"forward"``/``"aft"``, ``x_origin`` ``"midship"``/``"ap"``/``"fp"``
     (the S-175 file needs ``x_positive="aft"``). Keywords supply what the file lacks; for a project file
     they replace the stored values, and each replaced value is named in the hull's ``notes`` (as are a
-    ``draft`` or ``L`` that differ from an offsets file's header). Offsets hulls default to ``n_sections=40``, uniform. Extensions over API.md:
+    ``draft`` or ``L`` that differ from an offsets file's header). Offsets hulls default to ``n_sections=40``,
+    uniform. Extensions over API.md:
     ``OG``, ``GM``, ``L``, ``n_sections``, ``section_spacing``, ``name``.
     """
     from pathlib import Path

@@ -15,7 +15,6 @@ from .hydrostatics import Hydrostatics, geometric, resolve_vertical_g
 from .spacing import SPACINGS, stations
 from .validate import finite_number
 
-
 LCG_LCB_TOL = 1e-3  # |LCG − LCB| / L above which the hull is noted as out of trim equilibrium
 _DESIGN_PREFIXES = ("unstable in roll:", "unstable in pitch:", "not in trim equilibrium:")
 
@@ -185,11 +184,11 @@ class Hull:
             self._panel_sets[key] = PanelSet(**arrays)
         return self._panel_sets[key]
 
-    def with_sections(self, n: int, spacing: str = "uniform") -> "Hull":
+    def with_sections(self, n: int, spacing: str = "uniform") -> Hull:
         """The same hull with ``n`` section intervals spaced ``uniform`` or ``cosine`` (finer at the ends)."""
         return self._copy(n_sections=n, section_spacing=spacing)
 
-    def with_mass(self, **mass) -> "Hull":
+    def with_mass(self, **mass) -> Hull:
         """The same hull with other mass properties (KG | OG | GM, LCG, kxx, kyy, kzz) or ``rho``."""
         kw = {"KG": self._mass_props["KG"], "LCG": self._mass_props["LCG"], "kxx": self._mass_props["kxx"],
               "kyy": self._mass_props["kyy"], "kzz": self._mass_props["kzz"]}
@@ -198,7 +197,7 @@ class Hull:
         kw.update(mass)
         return self._copy(_given=set(mass), **kw)
 
-    def _copy(self, _given=None, **kw) -> "Hull":
+    def _copy(self, _given=None, **kw) -> Hull:
         """A new Hull with ``kw`` replaced; "… not given" notes are dropped for the keys in ``_given``
         (default: all of ``kw``), so a default carried over unchanged keeps its note."""
         m = self._mass_props
@@ -214,7 +213,7 @@ class Hull:
         base.update(kw)
         return Hull(self._shape, **base)
 
-    def _with_notes(self, extra) -> "Hull":
+    def _with_notes(self, extra) -> Hull:
         """The same hull (shared geometry and panels) with ``extra`` notes appended."""
         import copy
 

@@ -130,7 +130,7 @@ class OffsetShape(Shape):
         if not any(wet):
             raise InputError.single("draft", T, "a draught above the keel of at least one section")
         i0, i1 = wet.index(True), len(wet) - 1 - wet[::-1].index(True)
-        for lab, x, c, keel in cut[i0:i1 + 1]:
+        for lab, _x, c, keel in cut[i0:i1 + 1]:
             if c is None:
                 p.add(f"station {lab}: draft", T,
                       f"an interior section with a submerged part (its keel is at z = {keel:.6g} m above base)")
@@ -146,7 +146,7 @@ class OffsetShape(Shape):
             xs.append(dry_end(cut[i0 - 1], cut[i0]))
             secs.append(None)
             notes.append(f"stations aft of {cut[i0][0]} are dry at this draught; the hull ends at x = {xs[-1]:.6g} m")
-        for lab, x, c, _ in cut[i0:i1 + 1]:
+        for _lab, x, c, _ in cut[i0:i1 + 1]:
             xs.append(x)
             secs.append(c)
         if i1 < len(cut) - 1:
@@ -182,7 +182,8 @@ class OffsetShape(Shape):
                 lab = cut[i0 if i == 0 else i1][0]
                 kind = "transom stern" if end == "aft" else "immersed bow section (e.g. a bulb cut at the last station)"
                 notes.append(f"{kind} at the {end} end (station {lab}, x = {xs[i]:.6g} m): immersed area "
-                             f"{2 * half_area[i]:.4g} m², not a strip section (end wall: StripOptions.end_terms, THEORY.md trap 9)")
+                             f"{2 * half_area[i]:.4g} m², not a strip section "
+                             "(end wall: StripOptions.end_terms, docs/strip.md 'Ends')")
         self.notes = tuple(notes)
 
     def _contours(self, x):

@@ -47,7 +47,7 @@ class Project:
 
     def to_dict(self) -> dict:
         """The project as the JSON-ready dict of the project file."""
-        from .. import __version__
+        from ..version import __version__
 
         return {
             "format": FORMAT, "schema_version": SCHEMA_VERSION, "saved_by": f"seasheet {__version__}",

@@ -2,7 +2,7 @@
 
 Typical use::
 
-    from engine import report
+    from seasheet.engine import report
     content = report.build_content(hull, conditions, formula=fr, strip=sr)
     report.write_excel("report.xlsx", content)
     report.write_json("results.json", content)

@@ -300,7 +300,7 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
     ``formula`` is a FormulaResult (or None), ``strip`` a StripResult (or None). ``conditions`` may be
     omitted when ``strip`` carries ``froude``, ``headings_deg`` and ``wavelength_ratios``.
     """
-    from .. import __version__
+    from ..version import __version__
 
     notes = list(notes or [])
     if formula is None and strip is None:
@@ -350,7 +350,7 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
     content = ReportContent(
         title=title or f"SeaSheet report: {name}",
         hull_name=str(name), hull_source=hull_source, program_version=__version__,
-        created_utc=created_utc or _dt.datetime.now(_dt.timezone.utc).replace(microsecond=0),
+        created_utc=created_utc or _dt.datetime.now(_dt.UTC).replace(microsecond=0),
         particulars=prows,
         hydrostatics=_rows_hydrostatics(hull, notes, {r[0] for r in prows}) if hull is not part else [],
         rho=rho_v, g=g_v, froude=fn, headings_deg=beta, wavelength_ratios=wl, L=L, B=B,

@@ -21,8 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .atomic import atomic_write_bytes, check_target
-from .content import (CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series,
-                      build_content)
+from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 
 HEADER_ROW = 5
 KEY_ROW = 3
@@ -390,9 +389,9 @@ def check_indices(wavelength_ratios) -> list:
 def _key_results(ws, c: ReportContent) -> None:
     """Formula beside strip at the check points, one block per (Fn, β): the designer's answer."""
     from openpyxl.formatting.rule import CellIsRule
-    from openpyxl.worksheet.pagebreak import Break
     from openpyxl.styles import Alignment, Border, Side
     from openpyxl.utils import get_column_letter
+    from openpyxl.worksheet.pagebreak import Break
 
     subtitle = ("Formula beside strip at seed 000's check points; deviation = (formula − strip)/|strip|, green "
                 "within ±10 %, amber ±10-30 %, red beyond. Every condition is on the 'Formula vs strip' sheet.")

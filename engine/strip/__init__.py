@@ -4,8 +4,16 @@ STF), restoring, conversion to G and the 6-DOF motion equations. The run over co
 """
 
 from .encounter import encounter_frequency
-from .exciting import (METHODS, froude_krylov, froude_krylov_end_walls, froude_krylov_n1_closed,
-                       froude_krylov_n1_sections, scattering_exact, scattering_nsm, scattering_stf)
+from .exciting import (
+                       METHODS,
+                       froude_krylov,
+                       froude_krylov_end_walls,
+                       froude_krylov_n1_closed,
+                       froude_krylov_n1_sections,
+                       scattering_exact,
+                       scattering_nsm,
+                       scattering_stf,
+)
 from .motions import mass_matrix, solve_motions, system_matrix
 from .radiation import end_terms, radiation_3d, section_coefficients, split
 from .restoring import restoring_about_g, restoring_about_o, waterplane_of_sections

@@ -36,7 +36,7 @@ def answers():
 
 @pytest.fixture
 def make_window(qtbot, settings, answers):
-    from gui.main_window import MainWindow
+    from seasheet.gui.main_window import MainWindow
 
     made = []
 

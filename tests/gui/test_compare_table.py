@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from seasheet.gui import bridge, curves
 
-import engine
-from gui import bridge, curves
+from seasheet import engine
 
 pytestmark = pytest.mark.gui
 
@@ -42,7 +42,7 @@ def test_table_numbers_are_engine_compare(make_window, qtbot, small):
                 assert sv == pytest.approx(abs(s[0, 0, r]), rel=1e-12), (col, r)
                 assert dv == pytest.approx((abs(f[0, 0, r]) - abs(s[0, 0, r])) / abs(s[0, 0, r]), rel=1e-9)
     # the colour follows the deviation's size
-    from gui.widgets import deviation_color
+    from seasheet.gui.widgets import deviation_color
 
     item = w.compare.item(2, 0)
     assert item.background().color() == deviation_color(w.compare.cells[(2, 0)][2])

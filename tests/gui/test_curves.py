@@ -4,10 +4,9 @@ import math
 
 import numpy as np
 import pytest
-
-from gui import curves
-from gui.models import _grid_to_points, format_list, parse_float, parse_list, tsv_block
-from gui.stacked import StackedStrip, combine
+from seasheet.gui import curves
+from seasheet.gui.models import _grid_to_points, format_list, parse_float, parse_list, tsv_block
+from seasheet.gui.stacked import StackedStrip, combine
 
 
 def test_at_points_hits_interpolates_and_refuses_to_extrapolate():

@@ -5,7 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-import engine
+from seasheet import engine
 
 RES = Path(__file__).resolve().parents[2] / "resources"
 
@@ -102,8 +102,8 @@ def test_grid_bad_cell_is_marked(window):
     window.v_grid.setCurrentIndex(window.m_grid.index(2, 3))
     window.v_grid.paste("abc\n")
     assert any("not a number" in p for p in window.offsets_problems())
-    from gui.models import INVALID
     from PySide6.QtCore import Qt
+    from seasheet.gui.models import INVALID
 
     assert window.m_grid.data(window.m_grid.index(2, 3), Qt.BackgroundRole).color() == INVALID
 

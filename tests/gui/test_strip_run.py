@@ -5,11 +5,11 @@ import time
 
 import numpy as np
 import pytest
+from seasheet.gui import bridge
+from seasheet.gui.stacked import StackedStrip, combine
+from seasheet.gui.worker import RunController
 
-import engine
-from gui import bridge
-from gui.stacked import StackedStrip, combine
-from gui.worker import RunController
+from seasheet import engine
 
 pytestmark = pytest.mark.gui
 

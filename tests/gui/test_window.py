@@ -4,10 +4,10 @@ import math
 
 import numpy as np
 import pytest
+from seasheet.gui import bridge
+from seasheet.gui.widgets import CONVENTIONS_HTML
 
-import engine
-from gui import bridge, curves
-from gui.widgets import CONVENTIONS_HTML
+from seasheet import engine
 
 pytestmark = pytest.mark.gui
 
@@ -184,8 +184,7 @@ def test_legend_click_toggles_a_series(window):
 
 def test_context_menu_svg_exporter_is_registered(window, tmp_path):
     import pyqtgraph as pg
-
-    from gui.plots import QtSVGExporter
+    from seasheet.gui.plots import QtSVGExporter
 
     assert QtSVGExporter in pg.exporters.listExporters()
     out = QtSVGExporter(window.tabs["Forces"].plots["E3S"]).export(str(tmp_path / "e3s.svg"))
@@ -227,7 +226,7 @@ def test_corrupt_project_changes_nothing(window, tmp_path):
     bad = tmp_path / "bad.seasheet"
     bad.write_text('{"format": "seasheet-project", "schema_ver', encoding="utf-8")
     before = {n: window.m_part.text(n) for n in window.m_part.names()}
-    from gui.files import ProjectError
+    from seasheet.gui.files import ProjectError
 
     with pytest.raises(ProjectError, match="corrupt or truncated"):
         window.open_project(bad)

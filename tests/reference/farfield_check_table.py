@@ -8,7 +8,7 @@ import time
 
 import numpy as np
 
-import engine
+from seasheet import engine
 
 HERE = pathlib.Path(__file__).resolve().parent
 spec = importlib.util.spec_from_file_location("tfi", HERE.parent / "test_farfield_independent.py")

@@ -207,7 +207,8 @@ def _load(args):
         cond = opts = None
         source = f"offsets {args.hull}" + (f" (x positive {args.x_positive})" if args.x_positive != "forward" else "")
     if args.sections is not None:
-        hull = hull.with_sections(args.sections, getattr(hull, "section_spacing", "uniform"))
+        with _as_options(args, {"n_sections": ("--sections", "sections")}):
+            hull = hull.with_sections(args.sections, getattr(hull, "section_spacing", "uniform"))
     return hull, cond, opts, source
 
 
@@ -220,7 +221,31 @@ def _must_exist(path, option):
         raise engine.InputError.single(option, path, "an existing file" + (" (it is a folder)" if Path(path).is_dir() else ""))
 
 
+def _as_options(args, pairs):
+    """Re-raise an engine InputError with its fields named by the options given (``field -> option``)."""
+    import contextlib
+
+    from seasheet import engine
+
+    @contextlib.contextmanager
+    def renamed():
+        try:
+            yield
+        except engine.InputError as exc:
+            given = {f: opt for f, (opt, dest) in pairs.items() if getattr(args, dest, None) is not None}
+            raise engine.InputError([engine.errors.Problem(given.get(p.field, p.field), p.value, p.allowed)
+                                     for p in exc.problems]) from None
+    return renamed()
+
+
 def _conditions(args, project_cond):
+    with _as_options(args, {"froude": ("--froude", "froude"), "headings_deg": ("--headings", "headings"),
+                            "wavelength_ratios": ("--wavelengths" if args.wavelengths is not None else "--wl-range",
+                                                  "wavelengths" if args.wavelengths is not None else "wl_range")}):
+        return _conditions_unnamed(args, project_cond)
+
+
+def _conditions_unnamed(args, project_cond):
     import numpy as np
 
     from seasheet import engine
@@ -257,7 +282,8 @@ def _options(args, project_opts):
         changes["n_panels"] = args.panels
     if args.roll_damping is not None:
         changes["roll_damping_ratio"] = args.roll_damping
-    return dataclasses.replace(opts, **changes) if changes else opts
+    with _as_options(args, {"n_panels": ("--panels", "panels"), "roll_damping_ratio": ("--roll-damping", "roll_damping")}):
+        return dataclasses.replace(opts, **changes) if changes else opts
 
 
 def _check_outputs(args):

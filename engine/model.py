@@ -16,6 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from .errors import Problems
+from .limits import check_axis_counts
 
 
 def _f(unit: str, doc: str, default=None, **kw):
@@ -144,6 +145,8 @@ class Conditions:
             vals = _as_tuple(getattr(self, name), name, p)
             object.__setattr__(self, name, () if vals is None else vals)  # None: not numbers, problem added
         bad = {pr.field for pr in p.items}  # fields already reported are not range-checked
+        check_axis_counts({"froude": len(self.froude), "headings_deg": len(self.headings_deg),
+                           "wavelength_ratios": len(self.wavelength_ratios)}, p)
         if not self.froude and "froude" not in bad:
             p.add("froude", self.froude, "at least one Froude number")
         for v in self.froude:

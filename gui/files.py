@@ -61,15 +61,15 @@ def save_project(path, doc: dict) -> Path:
 
 def load_project(path):
     """``(document, engine.Project)``; any defect raises ProjectError and nothing is changed."""
+    from seasheet.engine.limits import read_json
+
     from seasheet import engine
 
     p = Path(path)
-    try:
-        doc = json.loads(p.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError) as exc:
-        raise ProjectError(f"cannot read {p}: {getattr(exc, 'strerror', None) or exc}") from None
-    except json.JSONDecodeError as exc:
-        raise ProjectError(f"{p.name} is not a SeaSheet project (corrupt or truncated JSON: {exc})") from None
+    try:  # the engine's limits on size, nesting and number length (engine/limits.py)
+        doc = read_json(p, "file", "a SeaSheet project file")
+    except engine.InputError as exc:
+        raise ProjectError(f"{p.name} is not a SeaSheet project: {exc.problems[0].allowed}") from None
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise ProjectError(f"{p.name} is not a SeaSheet project (no 'format': '{FORMAT}')")
     ver = doc.get("schema_version")

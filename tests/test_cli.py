@@ -159,8 +159,8 @@ def test_bad_output_paths_fail_before_computing(tmp_path, capsys, monkeypatch):
     (["--wl-range", "2", "1", "5"], "--wl-range START STOP"),
     (["--project", "no_such_file.json"], "--project"),
     (["--json", "-", "--csv", "-"], "--json/--csv"),
-    (["--panels", "2"], "n_panels"),
-    (["--sections", "21"], "n_sections"),
+    (["--panels", "2"], "--panels"),
+    (["--sections", "21"], "--sections"),
 ])
 def test_invalid_input_names_the_field(capsys, argv, field):
     base = ["run", "--method", "formulas"] + ([] if "--project" in argv else ["--example", "modified-wigley"])

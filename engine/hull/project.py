@@ -102,21 +102,14 @@ def save_project(hull_or_project, path) -> Path:
 
 
 def load_project(path) -> Project:
-    """Read a project file; any defect raises :class:`engine.InputError` naming what is wrong."""
+    """Read a project file; any defect raises :class:`engine.InputError` naming what is wrong.
+
+    The file must lie within the limits of ``engine/limits.py`` (size, nesting depth, number length).
+    """
+    from ..limits import read_json
+
     path = Path(path)
-    try:
-        raw = path.read_bytes()
-    except OSError as exc:
-        raise InputError.single("file", str(path), f"a readable project file ({exc.strerror or exc})") from None
-    try:
-        doc = json.loads(raw.decode("utf-8"))
-    except UnicodeDecodeError:
-        raise InputError.single("file", str(path), "a UTF-8 JSON project file (this is not text)") from None
-    except json.JSONDecodeError as exc:
-        raise InputError.single("file", str(path),
-                                f"a complete JSON project file (corrupt or truncated at line {exc.lineno}, "
-                                f"column {exc.colno}: {exc.msg})") from None
-    return project_from_dict(doc, source=str(path))
+    return project_from_dict(read_json(path, "file", "a SeaSheet project file"), source=str(path))
 
 
 def project_from_dict(doc, source="project") -> Project:

@@ -1,0 +1,97 @@
+"""Bad input and output safety (issue 13, items D1-D14): each repro of the issue, refused with a named
+error or handled, never a traceback, a silent acceptance or lost data. scripts/input_audit.py replays
+the whole audit; these are its cases that the test suite keeps."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from seasheet.engine import cli, limits
+
+from seasheet import engine
+
+
+def _run(capsys, *argv):
+    code = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def _box_project(tmp_path, **conditions) -> dict:
+    doc = engine.Project(engine.example_hull("box")).to_dict()
+    doc["conditions"].update(conditions)
+    return doc
+
+
+# ---------------------------------------------------------------- D6: strange project files
+
+def test_d6_deeply_nested_project_is_a_named_error(tmp_path):
+    # repro: 100,000 nested arrays made json.loads raise RecursionError (a traceback)
+    text = json.dumps(_box_project(tmp_path))[:-1] + ', "deep": ' + "[" * 100_000 + "]" * 100_000 + "}"
+    path = tmp_path / "deep.json"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_project(path)
+    (field, value, allowed), = ei.value.problems
+    assert field == "file" and value == str(path) and f"nested at most {limits.MAX_JSON_DEPTH} deep" in allowed
+
+
+def test_d6_5000_digit_number_is_a_named_error(tmp_path, capsys):
+    # repro: a 5,000-digit integer made int() raise ValueError past Python's 4,300-digit limit
+    text = json.dumps(_box_project(tmp_path)).replace('"L": 10.0', '"L": ' + "7" * 5000)
+    path = tmp_path / "long.json"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_project(path)
+    assert f"at most {limits.MAX_NUMBER_CHARS} characters" in ei.value.problems[0].allowed
+    code, _, err = _run(capsys, "run", "--project", str(path), "--method", "formulas")
+    assert code == cli.EXIT_INPUT and "Traceback" not in err and "line 1" in err
+
+
+def test_d6_gui_loader_refuses_the_same_files(tmp_path):
+    from seasheet.gui import files
+
+    path = tmp_path / "deep.json"
+    path.write_text('{"format": "seasheet-project", "schema_version": 1, "x": ' + "[" * 50_000 + "]" * 50_000 + "}",
+                    encoding="utf-8")
+    with pytest.raises(files.ProjectError, match="nested at most"):
+        files.load_project(path)
+    path.write_text('{"format": "seasheet-project", "schema_version": 1, "x": ' + "1" * 5000 + "}", encoding="utf-8")
+    with pytest.raises(files.ProjectError, match="numbers of at most"):
+        files.load_project(path)
+
+
+# ---------------------------------------------------------------- D13: one set of limits
+
+def test_d13_project_file_size_is_limited(tmp_path):
+    # repro: a 300 MB project was read whole; the limit is checked before reading
+    path = tmp_path / "big.json"
+    text = json.dumps(_box_project(tmp_path))
+    path.write_text(text[:-1] + " " * (limits.MAX_PROJECT_BYTES - len(text) + 1) + "}", encoding="utf-8")
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_project(path)
+    assert "at most 32 MB" in ei.value.problems[0].allowed
+    from seasheet.gui import files
+
+    with pytest.raises(files.ProjectError, match="at most 32 MB"):
+        files.load_project(path)
+
+
+def test_d13_sweep_sizes_share_one_limit(tmp_path, capsys):
+    # repro: --wl-range stopped at 2,000 values but --wavelengths and project files had no limit
+    n = limits.MAX_VALUES_PER_AXIS
+    engine.Conditions(wavelength_ratios=[0.5] * n)  # at the limit: accepted
+    with pytest.raises(engine.InputError) as ei:
+        engine.Conditions(wavelength_ratios=[0.5] * (n + 1))
+    assert ei.value.problems[0].field == "wavelength_ratios" and f"at most {n}" in ei.value.problems[0].allowed
+    with pytest.raises(engine.InputError):
+        engine.Conditions(froude=[0.1] * 100, headings_deg=[180.0] * 100, wavelength_ratios=[1.0] * 100)
+    path = tmp_path / "many.json"
+    path.write_text(json.dumps(_box_project(tmp_path, wavelength_ratios=[0.5] * (n + 1))), encoding="utf-8")
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_project(path)
+    assert ei.value.problems[0].field == "wavelength_ratios"
+    code, _, err = _run(capsys, "run", "--example", "box", "--method", "formulas", "--wavelengths",
+                        *["0.5"] * (n + 1))
+    assert code == cli.EXIT_INPUT and "--wavelengths" in err and f"at most {n}" in err

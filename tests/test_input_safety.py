@@ -5,9 +5,12 @@ the whole audit; these are its cases that the test suite keeps."""
 from __future__ import annotations
 
 import json
+import os
+import stat
+import threading
 
 import pytest
-from seasheet.engine import cli, limits
+from seasheet.engine import cli, limits, report
 
 from seasheet import engine
 
@@ -95,3 +98,50 @@ def test_d13_sweep_sizes_share_one_limit(tmp_path, capsys):
     code, _, err = _run(capsys, "run", "--example", "box", "--method", "formulas", "--wavelengths",
                         *["0.5"] * (n + 1))
     assert code == cli.EXIT_INPUT and "--wavelengths" in err and f"at most {n}" in err
+
+
+# ---------------------------------------------------------------- D1: special targets
+
+@pytest.fixture(scope="module")
+def content():
+    from test_report_excel import fake_content
+
+    return fake_content(n_wl=4)[0]
+
+
+@pytest.mark.skipif(not hasattr(os, "getuid") or os.getuid() != 0, reason="mknod needs root")
+def test_d1_a_device_is_written_not_replaced(tmp_path, capsys):
+    # repro: mknod n c 1 3; seasheet run --example box --method formulas --xlsx n
+    dev = tmp_path / "n"
+    os.mknod(dev, 0o666 | stat.S_IFCHR, os.makedev(1, 3))
+    code, _, err = _run(capsys, "run", "--example", "box", "--method", "formulas", "--xlsx", str(dev), "-q")
+    assert code == cli.EXIT_OK, err
+    assert stat.S_ISCHR(os.lstat(dev).st_mode) and sorted(os.listdir(tmp_path)) == ["n"]
+
+
+def test_d1_a_named_pipe_receives_the_export(tmp_path, content):
+    fifo = tmp_path / "pipe"
+    os.mkfifo(fifo)
+    got = []
+    reader = threading.Thread(target=lambda: got.append(fifo.read_bytes()), daemon=True)
+    reader.start()
+    report.write_json(fifo, content)
+    reader.join(timeout=30)
+    assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and sorted(os.listdir(tmp_path)) == ["pipe"]
+    assert json.loads(got[0])["schema"] == "seasheet.results"
+
+
+def test_d1_a_symlink_is_written_through(tmp_path, content):
+    (tmp_path / "data").mkdir()
+    real = tmp_path / "data" / "results.csv"
+    real.write_text("old\n")
+    link = tmp_path / "latest.csv"
+    link.symlink_to(real)
+    report.write_csv(link, content)
+    assert link.is_symlink() and os.readlink(link) == str(real)
+    assert real.read_text(encoding="utf-8").startswith("# seasheet.results")
+    assert sorted(os.listdir(tmp_path / "data")) == ["results.csv"]  # no temporary file left
+    project = tmp_path / "p.json"
+    project.symlink_to("data/p-real.json")  # a dangling link: its target is created
+    engine.save_project(engine.example_hull("box"), project)
+    assert project.is_symlink() and engine.load_project(project).hull.name == "box"

@@ -18,8 +18,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import secrets
 from dataclasses import dataclass, field, fields
 from pathlib import Path
 
@@ -71,34 +69,10 @@ def save_project(hull_or_project, path) -> Path:
         text = json.dumps(project.to_dict(), indent=1, allow_nan=False, ensure_ascii=False)
     except (TypeError, ValueError) as exc:
         raise InputError.single("project", str(exc), "finite numbers and plain values only") from None
-    path = Path(path)
-    folder = path.parent if str(path.parent) else Path(".")
-    # the temporary file is created with the umask's permissions (mkstemp would make it 0600)
-    tmp = folder / f".{path.name}.{os.getpid()}.{secrets.token_hex(4)}.tmp"
-    mode = (os.stat(path).st_mode & 0o777) if path.exists() else 0o666
-    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, mode)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-            fh.write("\n")
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
-    try:  # make the rename durable (best effort; not every platform can open a folder)
-        dfd = os.open(folder, os.O_RDONLY)
-        try:
-            os.fsync(dfd)
-        finally:
-            os.close(dfd)
-    except OSError:
-        pass
-    return path
+    from ..report.atomic import atomic_write_text
+
+    # atomic: a temporary file beside the target, fsync, rename (a symlink is written through)
+    return Path(atomic_write_text(path, text + "\n", "path"))
 
 
 def load_project(path) -> Project:

@@ -572,6 +572,7 @@ def attempts() -> list[Attempt]:
 def _limits():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    signal.signal(signal.SIGHUP, signal.SIG_DFL)  # as in a terminal, even when the audit runs under nohup
     os.setsid()
 
 
@@ -692,7 +693,7 @@ def table(results) -> str:
         if a.group not in groups:
             groups.append(a.group)
     head = f"| {'group':<8} | tried | " + " | ".join(CATEGORIES) + " |"
-    lines = [head, "|" + "|".join("-" * (len(c) + 2) for c in head.strip("|").split("|")) + "|"]
+    lines = [head, "|" + "|".join("-" * len(c) for c in head[1:-1].split("|")) + "|"]
 
     def row(name, items):
         counts = [sum(1 for _, _, c in items if c == cat) for cat in CATEGORIES]

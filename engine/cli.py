@@ -25,7 +25,7 @@ exit codes:
   1  internal error (a bug: please report the traceback)
   2  invalid input or usage (the message names the option or field, its value and what is allowed)
   3  a file could not be read or written (the message names it; no partial output is left behind)
-  4  cancelled (Ctrl-C); outputs not yet written are not written
+  4  cancelled (Ctrl-C, SIGTERM or SIGHUP); outputs not yet written are not written
   5  outputs written, but some conditions could not be solved (left empty; listed on the Notes sheet)
 """
 
@@ -412,12 +412,52 @@ def _print_table(c) -> None:
 
 # ------------------------------------------------------------------------------------------- main
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM or SIGHUP: unwinds like Ctrl-C, so a file being written is cleaned up (exit 4)."""
+
+
+def _raise_terminated(signum, _frame):
+    import signal
+
+    raise Terminated(signal.Signals(signum).name)
+
+
+def _catch_termination():
+    """Handle SIGTERM and SIGHUP as Ctrl-C is handled; return the previous handlers to restore.
+
+    A SIGHUP that is ignored (``nohup seasheet …``) stays ignored. Only the main thread can set handlers.
+    """
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        return {}
+    old = {}
+    for name in ("SIGTERM", "SIGHUP"):
+        sig = getattr(signal, name, None)
+        if sig is None or signal.getsignal(sig) is signal.SIG_IGN:
+            continue
+        old[sig] = signal.signal(sig, _raise_terminated)
+    return old
+
+
 def main(argv=None) -> int:
     """The ``seasheet`` command: parse ``argv`` (default sys.argv[1:]), run, return the exit code."""
-    from seasheet import engine
+    import signal
 
     argv = list(sys.argv[1:] if argv is None else argv)
     args = _parser().parse_args(argv)
+    old = _catch_termination()
+    try:
+        return _main(args, argv)
+    finally:
+        for sig, handler in old.items():
+            signal.signal(sig, handler)
+
+
+def _main(args, argv) -> int:
+    from seasheet import engine
+
     try:
         if args.command == "examples":
             for name in engine.example_hulls():
@@ -441,8 +481,9 @@ def main(argv=None) -> int:
     except OSError as exc:
         print(f"seasheet: {exc}", file=sys.stderr)
         return EXIT_IO
-    except (KeyboardInterrupt, engine.Cancelled):
-        print("\nseasheet: cancelled; no output was left half-written", file=sys.stderr)
+    except (KeyboardInterrupt, engine.Cancelled) as exc:
+        why = f" ({exc.args[0]})" if isinstance(exc, Terminated) and exc.args else ""
+        print(f"\nseasheet: cancelled{why}; no output was left half-written", file=sys.stderr)
         return EXIT_CANCELLED
 
 

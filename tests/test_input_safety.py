@@ -6,7 +6,10 @@ from __future__ import annotations
 
 import json
 import os
+import signal
 import stat
+import subprocess
+import sys
 import threading
 
 import pytest
@@ -145,3 +148,32 @@ def test_d1_a_symlink_is_written_through(tmp_path, content):
     project.symlink_to("data/p-real.json")  # a dangling link: its target is created
     engine.save_project(engine.example_hull("box"), project)
     assert project.is_symlink() and engine.load_project(project).hull.name == "box"
+
+
+# ---------------------------------------------------------------- D10: SIGTERM, SIGHUP
+
+_SIGNAL_AT_FSYNC = """
+import os, signal, sys
+from seasheet.engine import cli
+real, sent = os.fsync, []
+def fsync(fd):  # the signal arrives while the output file is being written
+    if not sent:
+        sent.append(1)
+        os.kill(os.getpid(), getattr(signal, sys.argv[1]))
+    return real(fd)
+os.fsync = fsync
+sys.exit(cli.main(sys.argv[2:]))
+"""
+
+
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGHUP", "SIGINT"])
+def test_d10_signal_during_a_write_cleans_up_and_exits_4(tmp_path, sig):
+    # repro: SIGTERM or SIGHUP while the report was written left its .tmp file (Ctrl-C did not)
+    out = tmp_path / "r.json"
+    out.write_text("old\n")
+    proc = subprocess.run([sys.executable, "-c", _SIGNAL_AT_FSYNC, sig, "run", "--example", "box", "--method",
+                           "formulas", "--json", str(out)], capture_output=True, text=True, timeout=300,
+                          preexec_fn=lambda: signal.signal(signal.SIGHUP, signal.SIG_DFL))
+    assert proc.returncode == cli.EXIT_CANCELLED, proc.stderr
+    assert "cancelled" in proc.stderr and "Traceback" not in proc.stderr
+    assert sorted(os.listdir(tmp_path)) == ["r.json"] and out.read_text() == "old\n"

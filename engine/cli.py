@@ -373,7 +373,7 @@ def _run(args, argv) -> int:
     for opt, write, text in (("json", report.write_json, report.json_text), ("csv", report.write_csv, report.csv_text)):
         path = getattr(args, opt)
         if path == "-":
-            sys.stdout.write(text(content))
+            _write_stdout(text(content))
         elif path:
             written.append(write(path, content))
     if not (args.xlsx or args.json or args.csv):
@@ -387,6 +387,34 @@ def _run(args, argv) -> int:
              "".join(f"\n  - {cnd}: {why}" for cnd, why in content.failures))
         return EXIT_PARTIAL
     return EXIT_OK
+
+
+def _write_stdout(text: str) -> None:
+    """Write an export to stdout completely, or raise OSError naming stdout (exit 3).
+
+    The bytes go to the file descriptor in a loop of ``os.write`` calls, so a short write or a
+    failure on a full disk or a closed pipe is seen here, not lost in a buffer flushed at exit.
+    """
+    import io
+    import os
+
+    try:
+        sys.stdout.flush()
+        fd = sys.stdout.fileno()
+    except (AttributeError, io.UnsupportedOperation):  # stdout replaced by an object without a descriptor
+        fd = None
+    except OSError as exc:
+        raise OSError(exc.errno, f"could not write to stdout: {exc.strerror or exc}") from None
+    try:
+        if fd is None:
+            sys.stdout.write(text)
+            sys.stdout.flush()
+            return
+        view = memoryview(text.encode("utf-8"))
+        while view:
+            view = view[os.write(fd, view):]
+    except OSError as exc:
+        raise OSError(exc.errno, f"could not write to stdout: {exc.strerror or exc}; the export is incomplete") from None
 
 
 def _print_table(c) -> None:

@@ -177,3 +177,30 @@ def test_d10_signal_during_a_write_cleans_up_and_exits_4(tmp_path, sig):
     assert proc.returncode == cli.EXIT_CANCELLED, proc.stderr
     assert "cancelled" in proc.stderr and "Traceback" not in proc.stderr
     assert sorted(os.listdir(tmp_path)) == ["r.json"] and out.read_text() == "old\n"
+
+
+# ---------------------------------------------------------------- D3: stdout on a full disk
+
+def _full_disk():
+    import resource
+
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # writes past the limit fail with EFBIG, as ENOSPC on a full disk
+    resource.setrlimit(resource.RLIMIT_FSIZE, (20_000, 20_000))
+
+
+def test_d3_stdout_cut_off_is_exit_3(tmp_path):
+    # repro: --csv - on a full disk was truncated at the limit with exit 0
+    with open(tmp_path / "out.csv", "wb") as fh:
+        proc = subprocess.run([sys.executable, "-m", "seasheet.engine.cli", "run", "--example", "box", "--method",
+                               "formulas", "--csv", "-", "-q"], stdout=fh, stderr=subprocess.PIPE, text=True,
+                              timeout=300, preexec_fn=_full_disk)
+    assert (tmp_path / "out.csv").stat().st_size == 20_000  # the limit was hit
+    assert proc.returncode == cli.EXIT_IO and "stdout" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_d3_dev_full_names_stdout():
+    with open("/dev/full", "wb") as fh:
+        proc = subprocess.run([sys.executable, "-m", "seasheet.engine.cli", "run", "--example", "box", "--method",
+                               "formulas", "--json", "-", "-q"], stdout=fh, stderr=subprocess.PIPE, text=True,
+                              timeout=300)
+    assert proc.returncode == cli.EXIT_IO and "could not write to stdout" in proc.stderr

@@ -311,11 +311,23 @@ def _check_outputs(args):
     prob.raise_if_any()
 
 
+def _check_text(args) -> None:
+    """The report title: text without control characters (a workbook cannot hold them)."""
+    import re
+
+    from seasheet import engine
+
+    if args.title is not None and re.search(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f]", args.title):
+        raise engine.InputError.single("--title", args.title, "text without control characters (tab and newline "
+                                       "are allowed)")
+
+
 def _run(args, argv) -> int:
     from seasheet.engine import report
 
     from seasheet import engine
 
+    _check_text(args)
     _check_outputs(args)  # before any long computation
     hull, pcond, popts, source = _load(args)
     cond = _conditions(args, pcond)

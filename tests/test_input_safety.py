@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import stat
 import subprocess
@@ -14,6 +15,7 @@ import threading
 
 import pytest
 from seasheet.engine import cli, limits, report
+from seasheet.engine.hull.offsets import s175_path
 
 from seasheet import engine
 
@@ -204,3 +206,52 @@ def test_d3_dev_full_names_stdout():
                                "formulas", "--json", "-", "-q"], stdout=fh, stderr=subprocess.PIPE, text=True,
                               timeout=300)
     assert proc.returncode == cli.EXIT_IO and "could not write to stdout" in proc.stderr
+
+
+# ---------------------------------------------------------------- D5, D9: user text in the workbook
+
+def _cells(path):
+    import openpyxl
+
+    wb = openpyxl.load_workbook(path)
+    return [c for ws in wb.worksheets for row in ws.iter_rows() for c in row if c.value is not None]
+
+
+@pytest.mark.parametrize("title", ["=HYPERLINK(\"http://example.com\",\"click\")", "=1+1", "+1", "-2", "@SUM(A1)"])
+def test_d9_user_text_is_never_a_formula(tmp_path, content, title):
+    # repro: a title starting with '=' was written as a live formula
+    import dataclasses
+
+    path = report.write_excel(tmp_path / "r.xlsx", dataclasses.replace(content, title=title, hull_name=title))
+    cells = _cells(path)
+    assert not [c.coordinate for c in cells if c.data_type == "f"]
+    assert sum(c.value == title for c in cells) >= 2  # kept as typed, as text
+
+
+def test_d9_hull_name_from_a_file_name(tmp_path, capsys):
+    src = tmp_path / "=SUM(1,2).csv"
+    shutil.copyfile(s175_path(), src)
+    code, _, err = _run(capsys, "run", "--hull", str(src), "--x-positive", "aft", "--method", "formulas",
+                        "--xlsx", str(tmp_path / "r.xlsx"), "-q")
+    assert code == cli.EXIT_OK, err
+    cells = _cells(tmp_path / "r.xlsx")
+    assert "=SUM(1,2)" in [c.value for c in cells] and not [c for c in cells if c.data_type == "f"]
+
+
+def test_d5_control_characters_are_replaced_in_the_workbook(tmp_path, content):
+    # repro: a control character in the title or hull name crashed openpyxl after the whole computation
+    import dataclasses
+
+    bad = dataclasses.replace(content, title="a\x01b", hull_name="bell\x07", notes=["note\x1b[0m"])
+    path = report.write_excel(tmp_path / "r.xlsx", bad)
+    values = [c.value for c in _cells(path)]
+    assert "a\ufffdb" in values and "bell\ufffd" in values
+    assert report.json_text(bad).count("a\\u0001b") == 1  # JSON keeps the text exactly (escaped)
+
+
+def test_d5_control_characters_in_title_refused_before_computing(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(engine, "solve_formulas", lambda *a, **k: pytest.fail("computed before validating"))
+    code, _, err = _run(capsys, "run", "--example", "box", "--method", "formulas", "--title", "bad\x01title",
+                        "--xlsx", str(tmp_path / "r.xlsx"))
+    assert code == cli.EXIT_INPUT and "--title" in err and "control characters" in err
+    assert os.listdir(tmp_path) == []

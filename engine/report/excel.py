@@ -82,6 +82,7 @@ def workbook(c: ReportContent):
     """Build the openpyxl Workbook of the report (not saved)."""
     from openpyxl import Workbook
 
+    c = _clean_content(c)
     wb = Workbook()
     wb.properties.creator = f"SeaSheet {c.program_version}"
     wb.properties.title = c.title
@@ -100,7 +101,42 @@ def workbook(c: ReportContent):
     _notes(sheets["Notes"], c)
     for sheet in wb.worksheets:
         _page(sheet, c)
+    _no_formulas(wb)
     return wb
+
+
+def clean_text(text: str) -> str:
+    """``text`` with the control characters a workbook cannot hold replaced by U+FFFD (visibly)."""
+    from openpyxl.cell.cell import ILLEGAL_CHARACTERS_RE
+
+    return ILLEGAL_CHARACTERS_RE.sub("\ufffd", text)
+
+
+def _clean(v):
+    if isinstance(v, str):
+        return clean_text(v)
+    if isinstance(v, (list, tuple)):
+        return type(v)(_clean(x) for x in v)
+    return v
+
+
+def _clean_content(c: ReportContent) -> ReportContent:
+    """The user's and the files' text (title, hull name and source, command, notes, options) made safe."""
+    import dataclasses
+
+    names = ("title", "hull_name", "hull_source", "command", "notes", "failures", "options", "methods",
+             "particulars", "hydrostatics")
+    return dataclasses.replace(c, **{n: _clean(getattr(c, n)) for n in names})
+
+
+def _no_formulas(wb) -> None:
+    """Every text cell is a string: text starting with '=' (a title, a hull or file name) is never a
+    live formula. The report itself writes no formulas (its conditional formats are not cells)."""
+    for ws in wb.worksheets:
+        for row in ws.iter_rows():
+            for cell in row:
+                if cell.data_type == "f":
+                    cell.data_type = "s"
 
 
 # -------------------------------------------------------------------------------------------- helpers

@@ -572,7 +572,8 @@ def attempts() -> list[Attempt]:
 def _limits():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
     signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
-    signal.signal(signal.SIGHUP, signal.SIG_DFL)  # as in a terminal, even when the audit runs under nohup
+    for sig in (signal.SIGHUP, signal.SIGINT):  # as in a terminal, even when the audit runs under nohup or &
+        signal.signal(sig, signal.SIG_DFL)
     os.setsid()
 
 

@@ -53,8 +53,9 @@ def _parser() -> argparse.ArgumentParser:
     src = h.add_mutually_exclusive_group(required=True)
     src.add_argument("--example", help="an example hull name (see 'seasheet examples')")
     src.add_argument("--hull", help="a project file (.json) or offsets table (.csv, .xlsx)")
-    h.add_argument("--x-positive", choices=("forward", "aft"), default="forward",
-                   help="direction of positive x in an offsets table (the S-175 file needs 'aft')")
+    h.add_argument("--x-positive", choices=("forward", "aft"), default=None,
+                   help="direction of positive x in an offsets table (default forward; the S-175 file needs "
+                        "'aft'); offsets tables only")
     sub.add_parser("examples", help="list the example hulls")
     _run_parser(sub)
     return ap
@@ -68,18 +69,22 @@ def _run_parser(sub) -> None:
                     "(--json) and the CSV (--csv) exports. Without an output option a short formula-vs-strip\n"
                     "table is printed.",
         epilog=RUN_EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
-    g = r.add_argument_group("hull (give exactly one)")
+    g = r.add_argument_group("hull (give exactly one)",
+                             "--x-positive, --x-origin, --draft and --length describe an offsets table (--hull "
+                             "FILE.csv/.xlsx); an example or a project keeps its own geometry, so with --example or "
+                             "--project they are refused (exit 2) rather than ignored.")
     src = g.add_mutually_exclusive_group(required=True)
     src.add_argument("--example", metavar="NAME", help="an example hull (list them with 'seasheet examples')")
     src.add_argument("--project", metavar="FILE", help="a SeaSheet project (.json): hull, conditions and strip "
                      "options; options given here override the project's")
     src.add_argument("--hull", metavar="OFFSETS", help="an offsets table (.csv or .xlsx; z above base) or a "
                      "project file (.json, hull only)")
-    g.add_argument("--x-positive", choices=("forward", "aft"), default="forward",
+    g.add_argument("--x-positive", choices=("forward", "aft"), default=None,
                    help="direction of positive x in the offsets table (default forward; the S-175 file needs aft)")
-    g.add_argument("--x-origin", choices=("midship", "ap", "fp"), default="midship",
+    g.add_argument("--x-origin", choices=("midship", "ap", "fp"), default=None,
                    help="origin of x in the offsets table (default midship)")
-    g.add_argument("--draft", type=float, metavar="M", help="draught to cut the offsets at, m")
+    g.add_argument("--draft", type=float, metavar="M", help="draught to cut the offsets at, m (default: the "
+                   "file's T= header)")
     g.add_argument("--length", type=float, metavar="M", help="length between perpendiculars of the offsets, m "
                    "(when the file has no Lpp= header)")
     for name, text in (("KG", "height of G above the keel, m"), ("GM", "transverse metacentric height, m "
@@ -187,8 +192,9 @@ def _load(args):
     from seasheet import engine
 
     mass = {k: getattr(args, k) for k in ("KG", "GM", "LCG", "kxx", "kyy", "kzz", "rho") if getattr(args, k) is not None}
-    if args.example:
-        hull = engine.example_hull(args.example)
+    _offsets_only(args, ("x_positive", "x_origin", "draft", "length"))
+    if args.example is not None:
+        hull = _example(args.example)
         if mass:
             hull = hull.with_mass(**mass)
         cond = opts = None
@@ -202,14 +208,47 @@ def _load(args):
         source = f"project {args.project}"
     else:
         _must_exist(args.hull, "--hull")
-        hull = engine.load_hull(args.hull, draft=args.draft, L=args.length, x_positive=args.x_positive,
-                                x_origin=args.x_origin, **mass)
+        x_positive, x_origin = args.x_positive or "forward", args.x_origin or "midship"
+        hull = engine.load_hull(args.hull, draft=args.draft, L=args.length, x_positive=x_positive,
+                                x_origin=x_origin, **mass)
         cond = opts = None
-        source = f"offsets {args.hull}" + (f" (x positive {args.x_positive})" if args.x_positive != "forward" else "")
+        source = f"offsets {args.hull}" + (f" (x positive {x_positive})" if x_positive != "forward" else "")
     if args.sections is not None:
         with _as_options(args, {"n_sections": ("--sections", "sections")}):
             hull = hull.with_sections(args.sections, getattr(hull, "section_spacing", "uniform"))
     return hull, cond, opts, source
+
+
+def _example(name):
+    from seasheet import engine
+
+    try:
+        return engine.example_hull(name)
+    except engine.InputError:
+        raise engine.InputError.single("--example", name, f"one of {', '.join(engine.example_hulls())} "
+                                       "(list them with 'seasheet examples')") from None
+
+
+def _offsets_only(args, dests) -> None:
+    """Refuse the offsets-table options with a hull that is not an offsets table (they would be ignored)."""
+    from seasheet import engine
+
+    hull = getattr(args, "hull", None)
+    if getattr(args, "example", None) is not None:
+        source = "--example"
+    elif getattr(args, "project", None) is not None:
+        source = "--project"
+    elif hull is not None and str(hull).lower().endswith(".json"):
+        source = "a project file (--hull .json)"
+    else:
+        return
+    prob = engine.errors.Problems()
+    for dest in dests:
+        value = getattr(args, dest, None)
+        if value is not None:
+            prob.add("--" + dest.replace("_", "-"), value,
+                     f"only with an offsets table (--hull FILE.csv or .xlsx); {source} keeps its own geometry")
+    prob.raise_if_any()
 
 
 def _must_exist(path, option):
@@ -504,7 +543,9 @@ def _main(args, argv) -> int:
                 print(name)
             return EXIT_OK
         if args.command == "hydrostatics":
-            hull = engine.example_hull(args.example) if args.example else engine.load_hull(args.hull, x_positive=args.x_positive)
+            _offsets_only(args, ("x_positive",))
+            hull = _example(args.example) if args.example is not None else engine.load_hull(
+                args.hull, x_positive=args.x_positive or "forward")
             hs = hull.hydrostatics().as_dict()
             width = max(len(k) for k in hs)
             print(f"hydrostatics of {args.example or args.hull} (SI; x forward from midship, z down):")

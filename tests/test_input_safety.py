@@ -255,3 +255,34 @@ def test_d5_control_characters_in_title_refused_before_computing(tmp_path, capsy
                         "--xlsx", str(tmp_path / "r.xlsx"))
     assert code == cli.EXIT_INPUT and "--title" in err and "control characters" in err
     assert os.listdir(tmp_path) == []
+
+
+# ---------------------------------------------------------------- D8: an empty example name
+
+@pytest.mark.parametrize("command", ["run", "hydrostatics"])
+def test_d8_empty_example_name_is_a_named_error(capsys, command):
+    # repro: seasheet run --example "" raised TypeError (a traceback)
+    code, _, err = _run(capsys, command, "--example", "", *(["--method", "formulas"] if command == "run" else []))
+    assert code == cli.EXIT_INPUT and "--example" in err and "modified-wigley" in err
+
+
+# ---------------------------------------------------------------- D12: options that do not apply
+
+@pytest.mark.parametrize("option, value", [("--draft", "1"), ("--length", "50"), ("--x-positive", "aft"),
+                                           ("--x-origin", "ap")])
+def test_d12_offsets_options_are_refused_with_an_example_or_project(tmp_path, capsys, option, value):
+    # repro: these four were ignored without a word with --example or --project
+    project = engine.save_project(engine.example_hull("box"), tmp_path / "p.json")
+    for source in (["--example", "box"], ["--project", str(project)], ["--hull", str(project)]):
+        code, _, err = _run(capsys, "run", *source, "--method", "formulas", option, value)
+        assert code == cli.EXIT_INPUT and option in err and "offsets table" in err, (source, err)
+    code, _, err = _run(capsys, "hydrostatics", "--example", "box", "--x-positive", "aft") if option == "--x-positive" \
+        else (cli.EXIT_INPUT, "", "--x-positive offsets table")
+    assert code == cli.EXIT_INPUT and "--x-positive" in err and "offsets table" in err
+
+
+def test_d12_help_says_where_the_offsets_options_apply(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert "with --example or --project they are refused" in text

@@ -14,30 +14,45 @@ def finite_number(v) -> bool:
     return isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool) and math.isfinite(v)
 
 
+_PAIRS_PER_BLOCK = 1 << 20  # segment pairs tested at once: bounds the memory of the check
+
+
 def self_intersects(y: np.ndarray, z: np.ndarray):
     """The first pair (i, j) of non-adjacent segments of the polyline (y, z) that cross, or None.
 
-    Vectorised over all segment pairs (sections have tens of points).
+    Vectorised over blocks of segment pairs (at most ``_PAIRS_PER_BLOCK`` at once, so the memory is
+    bounded for any number of points); pairs whose bounding boxes do not overlap are skipped before
+    the orientation test.
     """
     p = np.stack([y, z], axis=1)
     a, b = p[:-1], p[1:]  # segments: (n_seg, 2)
     n = a.shape[0]
     if n < 3:
         return None
-    i, j = np.triu_indices(n, k=2)  # non-adjacent pairs
-    if i.size == 0:
-        return None
-    A, Bp, C, D = a[i], b[i], a[j], b[j]
+    lo, hi = np.minimum(a, b), np.maximum(a, b)  # bounding boxes: (n_seg, 2)
+    scale = max(float(np.ptp(y)), float(np.ptp(z)), 1e-300)
+    eps = 1e-12 * scale * scale  # orientation areas below this count as collinear
 
     def orient(P, Q, R):
         return (Q[:, 0] - P[:, 0]) * (R[:, 1] - P[:, 1]) - (Q[:, 1] - P[:, 1]) * (R[:, 0] - P[:, 0])
 
-    scale = max(float(np.ptp(y)), float(np.ptp(z)), 1e-300)
-    eps = 1e-12 * scale * scale  # orientation areas below this count as collinear
-    s1, s2, s3, s4 = (np.where(np.abs(o) < eps, 0.0, np.sign(o))
-                      for o in (orient(A, Bp, C), orient(A, Bp, D), orient(C, D, A), orient(C, D, Bp)))
-    hit = np.nonzero((s1 * s2 < 0) & (s3 * s4 < 0))[0]
-    return (int(i[hit[0]]), int(j[hit[0]])) if hit.size else None
+    rows = max(1, _PAIRS_PER_BLOCK // n)
+    for i0 in range(0, n - 2, rows):
+        i1 = min(n - 2, i0 + rows)
+        ii, jj = np.meshgrid(np.arange(i0, i1), np.arange(n), indexing="ij")  # (rows, n)
+        keep = jj >= ii + 2  # non-adjacent pairs, each once
+        i, j = ii[keep], jj[keep]
+        near = np.all((lo[i] <= hi[j] + eps) & (lo[j] <= hi[i] + eps), axis=1)
+        i, j = i[near], j[near]
+        if i.size == 0:
+            continue
+        A, Bp, C, D = a[i], b[i], a[j], b[j]
+        s1, s2, s3, s4 = (np.where(np.abs(o) < eps, 0.0, np.sign(o))
+                          for o in (orient(A, Bp, C), orient(A, Bp, D), orient(C, D, A), orient(C, D, Bp)))
+        hit = np.nonzero((s1 * s2 < 0) & (s3 * s4 < 0))[0]
+        if hit.size:
+            return int(i[hit[0]]), int(j[hit[0]])
+    return None
 
 
 def check_section(p: Problems, label: str, y: np.ndarray, z: np.ndarray, breadth_scale: float) -> bool:

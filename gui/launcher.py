@@ -22,6 +22,10 @@ def main(argv=None) -> int:
         from seasheet.engine import cli
 
         return cli.main(argv)
+    if argv and not argv[0].startswith("-") and not os.path.exists(argv[0]) and "." not in os.path.basename(argv[0]):
+        print(f"seasheet: unknown subcommand '{argv[0]}': choose one of {', '.join(HEADLESS)}, or give a "
+              "project file to open in the window (seasheet --help)", file=sys.stderr)
+        return 2
     if not _has_display():
         print(
             "seasheet: no display found (DISPLAY and WAYLAND_DISPLAY are unset), so the window cannot "

@@ -19,9 +19,28 @@ LCG_LCB_TOL = 1e-3  # |LCG − LCB| / L above which the hull is noted as out of 
 _DESIGN_PREFIXES = ("unstable in roll:", "unstable in pitch:", "not in trim equilibrium:")
 
 
-def _design_notes(geo: dict, GM: float, GML: float, LCG: float) -> list[str]:
-    """Notes a designer must see: negative GM / GM_L, and LCG off LCB (level trim is assumed regardless)."""
+def _sections_allowed(n) -> str:
+    """What n_sections allows, with why it is even and the nearest valid counts."""
+    text = ("an even whole number of intervals from 2 to 2000: the strip sums use Simpson's rule over the "
+            "stations, which integrates over pairs of intervals")
+    if finite_number(n) and 2 <= n <= 2000:
+        lo = max(2, 2 * math.floor(n / 2))
+        hi = min(2000, 2 * math.ceil(n / 2))
+        if lo == hi:
+            hi = lo + 2 if lo + 2 <= 2000 else lo
+        text += f" (nearest: {lo} or {hi})" if lo != hi else f" (nearest: {lo})"
+    return text
+
+
+def _design_notes(geo: dict, GM: float, GML: float, LCG: float, KG: float = math.nan) -> list[str]:
+    """Notes a designer must see: negative GM / GM_L, G below the keel or far above it, and LCG off LCB
+    (level trim is assumed regardless)."""
     out = []
+    if KG < 0:
+        out.append(f"KG = {KG:.4g} m: G lies below the keel (KG is measured up from the keel; the draught is "
+                   f"{geo['d']:.4g} m); check the sign and the unit")
+    elif KG > geo["L"]:
+        out.append(f"KG = {KG:.4g} m is more than the length L = {geo['L']:.4g} m above the keel; check the unit")
     if GM < 0:
         out.append(f"unstable in roll: GM = {GM:.4g} m < 0 (G above the metacentre); the linear roll "
                    f"restoring is negative, so roll motions are not physical")
@@ -57,7 +76,7 @@ class Hull:
             p.add("rho", rho, "a water density > 0 and ≤ 1e4 kg/m³")
         if not (finite_number(n_sections) and float(n_sections).is_integer() and 2 <= n_sections <= 2000
                 and int(n_sections) % 2 == 0):
-            p.add("n_sections", n_sections, "an even whole number of intervals from 2 to 2000 (Simpson's rule)")
+            p.add("n_sections", n_sections, _sections_allowed(n_sections))
         if section_spacing not in SPACINGS:
             p.add("section_spacing", section_spacing, "'uniform' or 'cosine'")
         self._shape = shape
@@ -87,7 +106,7 @@ class Hull:
             p.add("LCG", LCG, f"a distance from midship within ±L/2 = ±{0.5 * geo['L']:.6g} m")
             LCG = math.nan
         p.raise_if_any()
-        notes += _design_notes(geo, GMv, GMLv, float(LCG))
+        notes += _design_notes(geo, GMv, GMLv, float(LCG), KGv)
         self._rho = float(rho)
         self._n_sections = int(n_sections)
         self._section_spacing = section_spacing

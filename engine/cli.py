@@ -209,8 +209,9 @@ def _load(args):
     else:
         _must_exist(args.hull, "--hull")
         x_positive, x_origin = args.x_positive or "forward", args.x_origin or "midship"
-        hull = engine.load_hull(args.hull, draft=args.draft, L=args.length, x_positive=x_positive,
-                                x_origin=x_origin, **mass)
+        with _as_options(args, {"L": ("--length", "length"), "draft": ("--draft", "draft")}):
+            hull = engine.load_hull(args.hull, draft=args.draft, L=args.length, x_positive=x_positive,
+                                    x_origin=x_origin, **mass)
         cond = opts = None
         source = f"offsets {args.hull}" + (f" (x positive {x_positive})" if x_positive != "forward" else "")
     if args.sections is not None:

@@ -150,11 +150,14 @@ def rewrite_zip_member(path: Path, member: str, edit) -> None:
     src = path.read_bytes()
     out = io.BytesIO()
     with zipfile.ZipFile(io.BytesIO(src)) as zin, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zout:
-        for info in zin.infolist():
-            data = zin.read(info.filename)
-            if info.filename == member:
+        names = zin.namelist()
+        for name in names:
+            data = zin.read(name)
+            if name == member:
                 data = edit(data)
-            zout.writestr(info.filename, data, compress_type=zipfile.ZIP_DEFLATED, compresslevel=9)
+            zout.writestr(name, data, compress_type=zipfile.ZIP_DEFLATED, compresslevel=9)
+        if member not in names:
+            zout.writestr(member, edit(b""), compress_type=zipfile.ZIP_DEFLATED, compresslevel=9)
     path.write_bytes(out.getvalue())
 
 
@@ -179,6 +182,13 @@ def shared_strings_bomb(path: Path, n_strings=200, size=1 << 20) -> Path:
            b'spreadsheetml/2006/main" count="%d" uniqueCount="%d">' % (n_strings, n_strings)
            + b"".join(b"<si><t>" + blob + b"</t></si>" for _ in range(n_strings)) + b"</sst>")
     rewrite_zip_member(path, "xl/sharedStrings.xml", lambda _b: sst)
+    # register the part, as Excel does, so that a reader loads it
+    rewrite_zip_member(path, "[Content_Types].xml", lambda b: b.replace(
+        b"</Types>", b'<Override PartName="/xl/sharedStrings.xml" ContentType="application/vnd.openxmlformats-'
+                     b'officedocument.spreadsheetml.sharedStrings+xml"/></Types>'))
+    rewrite_zip_member(path, "xl/_rels/workbook.xml.rels", lambda b: b.replace(
+        b"</Relationships>", b'<Relationship Id="rIdSST" Type="http://schemas.openxmlformats.org/officeDocument/'
+                             b'2006/relationships/sharedStrings" Target="sharedStrings.xml"/></Relationships>'))
     return path
 
 

@@ -15,7 +15,7 @@ import threading
 
 import pytest
 from seasheet.engine import cli, limits, report
-from seasheet.engine.hull.offsets import s175_path
+from seasheet.engine.hull.offsets import OffsetShape, s175_path
 
 from seasheet import engine
 
@@ -286,3 +286,192 @@ def test_d12_help_says_where_the_offsets_options_apply(capsys):
         cli.main(["run", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert "with --example or --project they are refused" in text
+
+
+# ---------------------------------------------------------------- offsets tables: D2, D4, D7, D11, D14
+
+def _s175_rows():
+    lines = s175_path().read_text(encoding="utf-8").splitlines()
+    comments = [ln for ln in lines if ln.startswith("#")]
+    return comments, [ln.split(",") for ln in lines if not ln.startswith("#")]
+
+
+def _s175_xlsx(path, formulas=False):
+    import openpyxl
+
+    comments, rows = _s175_rows()
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    for c in comments:
+        ws.append([c])
+    for i, r in enumerate(rows):
+        cells = [r[0]] + [float(v) for v in r[1:]] if i else r
+        if formulas and i:
+            cells[2] = f"={cells[2]}*1"  # openpyxl stores no cached result, as a sheet never recalculated
+        ws.append(cells)
+    wb.save(path)
+    return path
+
+
+def _rewrite(path, member, edit):
+    import io
+    import zipfile
+
+    out = io.BytesIO()
+    with zipfile.ZipFile(path) as zin, zipfile.ZipFile(out, "w", zipfile.ZIP_DEFLATED) as zout:
+        names = zin.namelist()
+        for name in names:
+            data = zin.read(name)
+            zout.writestr(name, edit(data) if name == member else data)
+        if member not in names:  # a part openpyxl did not write (it writes strings inline)
+            zout.writestr(member, edit(b""))
+    path.write_bytes(out.getvalue())
+
+
+def test_d2_stale_xlsx_size_header_does_not_hide_rows(tmp_path):
+    # repro: <dimension ref="A1:D164"/> hid the stations after row 164: volume 9,259 m³ instead of 24,048 m³
+    import re
+
+    path = _s175_xlsx(tmp_path / "s175.xlsx")
+    _rewrite(path, "xl/worksheets/sheet1.xml", lambda b: re.sub(rb'<dimension ref="[^"]*"', b'<dimension ref="A1:C164"', b))
+    hull = engine.load_hull(path, draft=9.5, x_positive="aft")
+    want = engine.load_hull(s175_path(), draft=9.5, x_positive="aft").hydrostatics().volume  # the CSV, 24,048 m³
+    assert hull.hydrostatics().volume == pytest.approx(want, rel=1e-12)
+
+
+def test_d2_stations_span_short_of_lpp_is_an_error(tmp_path):
+    comments, rows = _s175_rows()
+    half = tmp_path / "half.csv"  # the aft half of the stations, Lpp=175 still in the header
+    half.write_text("\n".join(comments + [",".join(r) for r in rows if r[0] == "station" or float(r[1]) > 0]) + "\n")
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(half, draft=9.5, x_positive="aft")
+    (field, value, allowed), = ei.value.problems
+    assert field == "L" and value == 175.0 and "span" in allowed and "89.16" in allowed
+
+
+def test_d14_tiny_length_names_length(capsys):
+    # repro: --length 0.01 on the S-175 was reported as Cb/Cw errors
+    code, _, err = _run(capsys, "run", "--hull", str(s175_path()), "--x-positive", "aft", "--length", "0.01",
+                        "--method", "formulas")
+    assert code == cli.EXIT_INPUT and "--length" in err and "span" in err and "Cb" not in err
+
+
+def test_d4_dense_sections_are_capped_quickly(tmp_path):
+    # repro: 2 stations × 50,000 points made the self-crossing check allocate 9.3 GiB
+    import numpy as np
+
+    n = limits.MAX_POINTS_PER_SECTION + 1
+    t = np.linspace(0.0, 1.0, n)
+    sections = [(str(k), x, np.sin(0.5 * np.pi * t), 2.0 * t) for k, x in ((1, -5.0), (2, 5.0))]
+    with pytest.raises(engine.InputError) as ei:
+        OffsetShape(sections, 1.0, 10.0)
+    assert {p.field for p in ei.value.problems} == {"station 1", "station 2"}
+    assert f"at most {limits.MAX_POINTS_PER_SECTION} points" in ei.value.problems[0].allowed
+
+
+def test_d4_self_crossing_check_is_chunked():
+    # at the cap, the check runs in bounded memory (pairs in blocks) and still finds a crossing
+    import tracemalloc
+
+    import numpy as np
+    from seasheet.engine.hull.validate import self_intersects
+
+    n = limits.MAX_POINTS_PER_SECTION
+    t = np.linspace(0.0, 1.0, n)
+    y, z = np.sin(0.5 * np.pi * t), 2.0 * t
+    tracemalloc.start()  # numpy reports its buffers to tracemalloc
+    try:
+        assert self_intersects(y, z) is None
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 100 * 2**20  # all 12.5 million pairs at once took over 1 GB
+    y2, z2 = y.copy(), z.copy()
+    y2[n - 10], z2[n - 10] = 0.5, 0.0  # a spike back to the bottom crosses the early segments
+    i, j = self_intersects(y2, z2)
+    assert j >= n - 11 and i < j - 1
+
+
+def test_d7_sections_of_zero_area_name_the_file(tmp_path):
+    # repro: every half-breadth 0 divided by zero in the hydrostatics
+    path = tmp_path / "flat.csv"
+    path.write_text("# Lpp=10 m, T=1 m\nx,0,0.5,1,1.5\n" + "".join(f"{x},0,0,0,0\n" for x in (-5, 0, 5)))
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(path)
+    (field, value, allowed), = ei.value.problems
+    assert field == "file" and value == "flat.csv" and "zero area" in allowed
+
+
+def test_d11_xlsx_decompressed_size_is_limited(tmp_path):
+    # repro: a 4.7 MB workbook of shared strings took 2.5 GB and 40 s
+    path = _s175_xlsx(tmp_path / "bomb.xlsx")
+    blob = b"<si><t>" + b"A" * (1 << 20) + b"</t></si>"
+    n = limits.MAX_XLSX_UNPACKED_BYTES // len(blob) + 2
+    _rewrite(path, "xl/sharedStrings.xml", lambda b: b'<sst xmlns="http://schemas.openxmlformats.org/spreadsheetml/'
+             b'2006/main">' + blob * n + b"</sst>")
+    assert path.stat().st_size < 2**20  # small on disk
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(path, draft=9.5, x_positive="aft")
+    assert "decompressed" in ei.value.problems[0].allowed and "64 MB" in ei.value.problems[0].allowed
+
+
+def test_d11_cell_count_and_csv_size_are_limited(tmp_path):
+    path = tmp_path / "cells.csv"
+    row = ",".join(["1"] * 100) + "\n"
+    path.write_text("x" + row[1:] + row * (limits.MAX_TABLE_CELLS // 100 + 1))
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(path, draft=1.0, L=10.0)
+    assert f"at most {limits.MAX_TABLE_CELLS:,} cells" in ei.value.problems[0].allowed
+    big = tmp_path / "big.csv"
+    with open(big, "wb") as fh:
+        fh.truncate(limits.MAX_TABLE_BYTES + 1)
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(big, draft=1.0, L=10.0)
+    assert "at most 32 MB" in ei.value.problems[0].allowed
+
+
+def test_d14_formula_cells_say_how_to_fix(tmp_path):
+    path = _s175_xlsx(tmp_path / "f.xlsx", formulas=True)
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(path, draft=9.5, x_positive="aft")
+    (field, value, allowed), = ei.value.problems
+    assert field == "file" and "formula" in allowed and "paste" in allowed.lower()
+
+
+@pytest.mark.parametrize("sep", [";", "\t"])
+def test_d14_semicolon_csv_gets_a_delimiter_hint(tmp_path, sep):
+    path = tmp_path / "semi.csv"
+    path.write_text("# T=1 m\n" + "\n".join(sep.join(r) for r in
+                                         [["x", "0", "0.5", "1.5"], ["-5", "0.5", "1", "1"], ["5", "0.5", "1", "1"]]))
+    with pytest.raises(engine.InputError) as ei:
+        engine.load_hull(path, L=10.0)
+    assert "delimiter" in ei.value.problems[0].allowed and repr(sep)[1:-1] in ei.value.problems[0].allowed
+
+
+# ---------------------------------------------------------------- D14: smaller gaps in the CLI
+
+def test_d14_kg_below_the_keel_gives_a_note(capsys):
+    hull = engine.example_hull("modified-wigley").with_mass(KG=-100.0)
+    assert any("KG = -100 m" in n and "below the keel" in n for n in hull.notes)
+    ok = engine.example_hull("modified-wigley")
+    assert not any("below the keel" in n for n in ok.notes)
+
+
+def test_d14_odd_sections_say_why_and_the_nearest_counts(capsys):
+    with pytest.raises(engine.InputError) as ei:
+        engine.example_hull("box").with_sections(41)
+    allowed = ei.value.problems[0].allowed
+    assert "Simpson" in allowed and "pairs of intervals" in allowed and "40 or 42" in allowed
+    code, _, err = _run(capsys, "run", "--example", "box", "--method", "formulas", "--sections", "41")
+    assert code == cli.EXIT_INPUT and "--sections" in err and "40 or 42" in err
+
+
+def test_d14_unknown_subcommand_says_so(capsys, monkeypatch):
+    from seasheet.gui import launcher
+
+    for var in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"):
+        monkeypatch.delenv(var, raising=False)
+    assert launcher.main(["frobnicate"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown subcommand 'frobnicate'" in err and "run, hydrostatics, examples" in err
+    assert "no display" not in err

@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 
+from .. import limits
 from ..errors import InputError, Problems
 from .analytic import Shape
 from .spacing import interp_at, resample_polyline
@@ -99,6 +100,10 @@ class OffsetShape(Shape):
             if y.shape != z.shape or y.ndim != 1:
                 p.add(label, (y.shape, z.shape), "as many y values as z values")
                 continue
+            if y.size > limits.MAX_POINTS_PER_SECTION:
+                p.add(label, f"{y.size} points", f"at most {limits.MAX_POINTS_PER_SECTION} points per section "
+                      "(engine/limits.py; resample the section)")
+                continue
             if y.size >= 2 and np.all(np.isfinite(z)) and z[0] > z[-1]:
                 y, z = y[::-1], z[::-1]
             if y.size:  # drop repeated consecutive points (NaN points are kept for the check)
@@ -110,6 +115,8 @@ class OffsetShape(Shape):
                 usable.append((lab, x, y, z))
         if len(self.raw) < 2:
             p.add("sections", len(self.raw), "at least 2 stations")
+        if len(self.raw) > limits.MAX_STATIONS:
+            p.add("sections", len(self.raw), f"at most {limits.MAX_STATIONS} stations (engine/limits.py)")
         placed = sorted((x, lab) for lab, x, _, _ in self.raw if math.isfinite(x) and abs(x) <= 1e5)
         for (xa, la), (xb, lb) in zip(placed[:-1], placed[1:]):
             if xb - xa <= 1e-9 * self.L:
@@ -168,6 +175,10 @@ class OffsetShape(Shape):
             yy, zz, _ = resample_polyline(c[0][None, :], c[1][None, :], t)
             Y[i], Z[i] = yy[0], zz[0]
             half_area[i], mz[i] = _polygon_props(*c)
+        if not half_area.max() > 0:
+            raise InputError.single("file" if self.source else "sections", self.source or len(xs),
+                                    f"sections with a submerged area: every section has zero area at the draught "
+                                    f"{T:.6g} m (all half-breadths zero?)")
         Z[:, -1] = 0.0
         Y[:, 0] = 0.0
         self.x_stations = xs
@@ -242,49 +253,115 @@ _META = {"L": re.compile(r"\bL(?:pp|bp)?\s*=\s*([0-9]+(?:\.[0-9]*)?)", re.I),
 
 
 def read_rows(path: Path) -> tuple[list[list], list[str]]:
-    """Cells of a CSV or XLSX table (first sheet) and its comment lines (starting with ``#``)."""
-    suffix = path.suffix.lower()
-    rows, comments = [], []
-    if suffix == ".csv":
-        try:
-            text = path.read_text(encoding="utf-8-sig")
-        except UnicodeDecodeError as exc:
-            raise InputError.single("file", str(path), f"a UTF-8 text table ({exc.reason})") from None
-        for line in text.splitlines():
-            if line.lstrip().startswith("#"):
-                comments.append(line.lstrip()[1:].strip())
-            elif line.strip():
-                try:
-                    rows.append(next(csv.reader([line])))
-                except csv.Error as exc:
-                    raise InputError.single("file", str(path), f"a CSV table ({exc})") from None
-    elif suffix in (".xlsx", ".xlsm"):
-        import openpyxl
+    """Cells of a CSV or XLSX table (first sheet) and its comment lines (starting with ``#``).
 
-        # openpyxl raises many kinds of exception on a damaged workbook (zip, XML, key errors): any of
-        # them means "not a readable workbook"
-        try:
-            wb = openpyxl.load_workbook(path, read_only=True, data_only=True)
-        except Exception as exc:  # noqa: BLE001
-            raise InputError.single("file", str(path), f"a readable XLSX workbook ({type(exc).__name__})") from None
-        try:
-            ws = wb.worksheets[0]
-            for r in ws.iter_rows(values_only=True):
-                cells = ["" if v is None else v for v in r]
-                while cells and cells[-1] == "":
-                    cells.pop()
-                if not cells:
-                    continue
-                if isinstance(cells[0], str) and cells[0].lstrip().startswith("#"):
-                    comments.append(" ".join(str(c) for c in cells).lstrip()[1:].strip())
-                else:
-                    rows.append(cells)
-        except Exception as exc:  # noqa: BLE001
-            raise InputError.single("file", str(path), f"a readable XLSX worksheet ({type(exc).__name__})") from None
-        finally:
-            wb.close()
-    else:
-        raise InputError.single("file", str(path), "a .json project, a .csv or an .xlsx offsets table")
+    Every row is read whatever an XLSX's stored size header says; the file size, an XLSX's
+    decompressed size and the number of cells are limited (``engine/limits.py``).
+    """
+    suffix = path.suffix.lower()
+    if suffix == ".csv":
+        return _read_csv(path)
+    if suffix in (".xlsx", ".xlsm"):
+        return _read_xlsx(path)
+    raise InputError.single("file", str(path), "a .json project, a .csv or an .xlsx offsets table")
+
+
+def _too_many_cells(path, n):
+    return InputError.single("file", str(path), f"a table of at most {limits.MAX_TABLE_CELLS:,} cells "
+                                                f"(engine/limits.py); this one has more than {n:,}")
+
+
+def _read_csv(path: Path):
+    rows, comments = [], []
+    limits.check_file_size(path, limits.MAX_TABLE_BYTES, "a CSV offsets table")
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise InputError.single("file", str(path), f"a UTF-8 text table ({exc.reason})") from None
+    cells = 0
+    for line in text.splitlines():
+        if line.lstrip().startswith("#"):
+            comments.append(line.lstrip()[1:].strip())
+        elif line.strip():
+            try:
+                row = next(csv.reader([line]))
+            except csv.Error as exc:
+                raise InputError.single("file", str(path), f"a CSV table ({exc})") from None
+            if not rows:
+                _delimiter_hint(path, row)
+            cells += len(row)
+            if cells > limits.MAX_TABLE_CELLS:
+                raise _too_many_cells(path, limits.MAX_TABLE_CELLS)
+            rows.append(row)
+    return rows, comments
+
+
+def _delimiter_hint(path, header) -> None:
+    """A header of one cell holding ';' or a tab: the table uses another delimiter than the comma."""
+    if len(header) != 1:
+        return
+    for sep, name in ((";", "semicolons"), ("\t", "tabs")):
+        if header[0].count(sep) >= 2:
+            raise InputError.single("file", str(path), f"a comma-separated table: the header row is split by "
+                                    f"{name} ({sep!r}), not commas; save the table as CSV with the comma as "
+                                    "delimiter and the point as decimal mark (Excel in a decimal-comma locale "
+                                    "writes ';')")
+
+
+def _read_xlsx(path: Path):
+    import zipfile
+
+    import openpyxl
+
+    try:  # the decompressed size, before openpyxl inflates anything (a small file can unpack to GBs)
+        with zipfile.ZipFile(path) as zf:
+            unpacked = sum(i.file_size for i in zf.infolist())
+    except (zipfile.BadZipFile, OSError, ValueError) as exc:
+        raise InputError.single("file", str(path), f"a readable XLSX workbook ({type(exc).__name__})") from None
+    if unpacked > limits.MAX_XLSX_UNPACKED_BYTES:
+        raise InputError.single("file", str(path), f"an XLSX workbook of at most {limits.mib(limits.MAX_XLSX_UNPACKED_BYTES)} "
+                                f"decompressed (engine/limits.py); this one unpacks to {limits.mib(unpacked)}")
+    rows, comments, formulas = [], [], []
+    # openpyxl raises many kinds of exception on a damaged workbook (zip, XML, key errors): any of
+    # them means "not a readable workbook"
+    try:
+        wb = openpyxl.load_workbook(path, read_only=True, data_only=True)
+        wf = openpyxl.load_workbook(path, read_only=True, data_only=False)  # to tell a formula from a blank
+    except Exception as exc:  # noqa: BLE001
+        raise InputError.single("file", str(path), f"a readable XLSX workbook ({type(exc).__name__})") from None
+    try:
+        ws, fs = wb.worksheets[0], wf.worksheets[0]
+        ws.reset_dimensions()  # a stale <dimension> would end the rows (or columns) early
+        fs.reset_dimensions()
+        cells = 0
+        for r, (vals, forms) in enumerate(zip(ws.iter_rows(values_only=True), fs.iter_rows(values_only=True)), 1):
+            cells += len(vals)
+            if cells > limits.MAX_TABLE_CELLS:
+                raise _too_many_cells(path, limits.MAX_TABLE_CELLS)
+            for c, (v, f) in enumerate(zip(vals, forms), 1):
+                if v is None and isinstance(f, str) and f.startswith("="):
+                    formulas.append(f"{openpyxl.utils.get_column_letter(c)}{r}")
+            cells_ = ["" if v is None else v for v in vals]
+            while cells_ and cells_[-1] == "":
+                cells_.pop()
+            if not cells_:
+                continue
+            if isinstance(cells_[0], str) and cells_[0].lstrip().startswith("#"):
+                comments.append(" ".join(str(c) for c in cells_).lstrip()[1:].strip())
+            else:
+                rows.append(cells_)
+    except InputError:
+        raise
+    except Exception as exc:  # noqa: BLE001
+        raise InputError.single("file", str(path), f"a readable XLSX worksheet ({type(exc).__name__})") from None
+    finally:
+        wb.close()
+        wf.close()
+    if formulas:
+        raise InputError.single("file", str(path), f"values, not formulas without a saved result: {len(formulas)} "
+                                f"cell(s) hold formulas that were never calculated (first {formulas[0]}); open "
+                                "the workbook in Excel or LibreOffice and save it so the results are stored, or "
+                                "copy the cells and paste them as values (Paste Special > Values)")
     return rows, comments
 
 
@@ -439,6 +516,8 @@ def load_offsets(path, *, draft=None, L=None, x_positive="forward", x_origin="mi
             notes.append(f"L not in the file: L = extent of the stations = {L:.6g} m")
     if draft is None:
         p.raise_if_any()
+    if not p:  # with rows already refused, the span says nothing more
+        _check_span(secs, L, "Lpp= header" if "L" in meta and L == meta["L"] else "L", p)
     if x_origin != "midship" and finite_number(L):
         shift = -0.5 * L if x_origin == "ap" else 0.5 * L
         secs = [(lab, x + shift, y, z) for lab, x, y, z in secs]
@@ -451,6 +530,23 @@ def load_offsets(path, *, draft=None, L=None, x_positive="forward", x_origin="mi
         p.items.extend(exc.problems)
     p.raise_if_any()
     return shape
+
+
+SPAN_MIN, SPAN_MAX = 0.75, 1.5  # the stations' span over L accepted (S-175: 176.66 m over 175 m)
+
+
+def _check_span(secs, L, where: str, p: Problems) -> None:
+    """The stations must cover about L: a span well short of it means rows are missing (a cut file, a
+    stale XLSX size header) or L is wrong; far beyond it, L is too small (a unit slip)."""
+    xs = [x for _, x, _, _ in secs if math.isfinite(x)]
+    if len(xs) < 2 or not (finite_number(L) and L > 0):
+        return
+    span = max(xs) - min(xs)
+    if not SPAN_MIN * L <= span <= SPAN_MAX * L:
+        p.add("L", float(L), f"a length between perpendiculars the stations cover: they span {span:.6g} m "
+              f"(x {min(xs):.6g} to {max(xs):.6g} m), {span / L:.3g} × L, outside {SPAN_MIN:g}-{SPAN_MAX:g} × L; "
+              f"{'rows are missing (a cut file?) or ' if span < L else ''}L is wrong (from the {where}; "
+              "give --length / L=)")
 
 
 # --- hulls -----------------------------------------------------------------------------------------

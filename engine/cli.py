@@ -232,7 +232,7 @@ def _example(name):
 
 def _offsets_only(args, dests) -> None:
     """Refuse the offsets-table options with a hull that is not an offsets table (they would be ignored)."""
-    from seasheet import engine
+    from seasheet.engine.errors import Problems
 
     hull = getattr(args, "hull", None)
     if getattr(args, "example", None) is not None:
@@ -243,7 +243,7 @@ def _offsets_only(args, dests) -> None:
         source = "a project file (--hull .json)"
     else:
         return
-    prob = engine.errors.Problems()
+    prob = Problems()
     for dest in dests:
         value = getattr(args, dest, None)
         if value is not None:
@@ -265,6 +265,8 @@ def _as_options(args, pairs):
     """Re-raise an engine InputError with its fields named by the options given (``field -> option``)."""
     import contextlib
 
+    from seasheet.engine.errors import Problem
+
     from seasheet import engine
 
     @contextlib.contextmanager
@@ -273,7 +275,7 @@ def _as_options(args, pairs):
             yield
         except engine.InputError as exc:
             given = {f: opt for f, (opt, dest) in pairs.items() if getattr(args, dest, None) is not None}
-            raise engine.InputError([engine.errors.Problem(given.get(p.field, p.field), p.value, p.allowed)
+            raise engine.InputError([Problem(given.get(p.field, p.field), p.value, p.allowed)
                                      for p in exc.problems]) from None
     return renamed()
 

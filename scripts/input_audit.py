@@ -513,7 +513,7 @@ def attempts() -> list[Attempt]:
         ("unknown option", doc_with(lambda d: d["options"].update(warp=9)), ("options.warp",)),
         ("froude as text", doc_with(lambda d: d["conditions"].update(froude="fast")), ("froude",)),
         ("mass missing", doc_with(lambda d: d["hull"].pop("mass")), ("mass",)),
-        ("nested 100,000 deep (D6)", nested_project, ("depth",)),
+        ("nested 100,000 deep (D6)", nested_project, ("nested",)),
         ("5,000-digit integer (D6)", long_number_project, ("digits",)),
         ("5,000-digit decimal (D6)", lambda t: long_number_project(t, frac=True), ("digits",)),
         ("1e400 (D6)", lambda t: write_project(t, text=json.dumps(project_doc()).replace('"L": 10.0', '"L": 1e400')),
@@ -526,7 +526,7 @@ def attempts() -> list[Attempt]:
     ]
     for name, fn, mention in projs:
         out.append(A("project", name, proj(fn), mention=mention))
-    for name, fn, word in (("nested 100,000 deep in the GUI loader (D6)", nested_project, "depth"),
+    for name, fn, word in (("nested 100,000 deep in the GUI loader (D6)", nested_project, "nested"),
                            ("5,000-digit integer in the GUI loader (D6)", long_number_project, "digits"),
                            ("40 MB project in the GUI loader (D13)", big_project, "MB")):
         out.append(A("project", name, lambda tmp, f=fn: [GUI_LOAD.format(path=str(f(tmp)))], hook="python",
@@ -559,7 +559,8 @@ def attempts() -> list[Attempt]:
           stdout="fsize", check=check_stdout_cut),
         A("output", "--json - to /dev/full", run_ex("--json", "-"), codes=(3,), mention=("stdout",), stdout="devfull",
           check=check_stdout_cut),
-        A("output", "--csv - into a closed pipe", run_ex("--csv", "-"), codes=(3,), mention=("stdout",),
+        A("output", "--csv - into a closed pipe", run_ex("--csv", "-", "--wl-range", "0.3", "3", "400"), codes=(3,),
+          mention=("stdout",),
           stdout="broken"),
         A("output", "folder does not exist", run_ex("--xlsx", "nowhere/r.xlsx"), mention=("--xlsx",)),
         A("output", "path is a folder", lambda tmp: ["run", "--example", "box", *F, "--json", str(tmp)],

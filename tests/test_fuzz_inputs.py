@@ -3,11 +3,13 @@ named engine.InputError (issue 2 item 8). Bounded: ~100 examples each, no deadli
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from seasheet.engine import limits
 from seasheet.engine.model import Particulars
 
 from seasheet import engine
@@ -146,3 +148,129 @@ def test_perturbed_valid_tables(tmp_path, data):
         rows.insert(data.draw(st.integers(1, len(rows))), list(data.draw(st.sampled_from(rows[1:]))))
     path = _write(tmp_path, "v.csv", rows)
     _check_outcome(lambda: engine.load_hull(path, draft=data.draw(st.sampled_from([0.5, 1.0, 1.25, 2.0])), L=10.0))
+
+
+# --- hostile file shapes (issue 13): nested JSON, huge numbers, control characters, ragged and
+# semicolon CSV, XLSX with formulas and with a stale size header
+
+SMALL = settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+
+
+def _box_doc():
+    return engine.Project(engine.example_hull("box")).to_dict()
+
+
+@SETTINGS
+@given(depth=st.integers(1, 3000), opener=st.sampled_from(["[", "{\"a\":"]), where=st.sampled_from(["name", "extra"]))
+def test_nested_json_projects(tmp_path, depth, opener, where):
+    closer = "]" if opener == "[" else "}"
+    text = json.dumps(_box_doc())
+    nested = opener * depth + ("1" if opener == "[" else "1") + closer * depth
+    text = text.replace('"name": "box"', f'"name": {nested}', 1) if where == "name" else \
+        text[:-1] + f', "extra": {nested}' + "}"
+    path = tmp_path / "n.json"
+    path.write_text(text, encoding="utf-8")
+    hull = _check_outcome(lambda: engine.load_hull(path))
+    if depth + 1 > limits.MAX_JSON_DEPTH:
+        assert hull is None  # refused by the depth limit (the project itself is 5 deep)
+
+
+@SETTINGS
+@given(digits=st.integers(1, 6000), kind=st.sampled_from(["int", "frac", "exp"]),
+       leaf=st.sampled_from(['"L": 10.0', '"KG": 0.5', '"n_sections": 40']))
+def test_huge_numbers_in_projects(tmp_path, digits, kind, leaf):
+    number = {"int": "9" * digits, "frac": "0." + "3" * digits, "exp": "1e" + "9" * min(digits, 400)}[kind]
+    text = json.dumps(_box_doc())
+    assert leaf.split(":")[0] in text
+    key = leaf.split(":")[0]
+    text = re.sub(re.escape(key) + r": [-0-9.e]+", f"{key}: {number}", text, count=1)
+    path = tmp_path / "h.json"
+    path.write_text(text, encoding="utf-8")
+    _check_outcome(lambda: engine.load_hull(path))
+
+
+_control = st.text(alphabet=st.characters(min_codepoint=0, max_codepoint=0x2F), min_size=1, max_size=12)
+
+
+@SMALL
+@given(title=_control, name=_control, prefix=st.sampled_from(["", "=", "+", "-", "@"]))
+def test_control_characters_and_formula_prefixes_in_the_workbook(tmp_path, title, name, prefix):
+    import dataclasses
+
+    import openpyxl
+    from seasheet.engine import report
+    from test_report_excel import fake_content
+
+    content = dataclasses.replace(fake_content(n_wl=3)[0], title=prefix + title, hull_name=prefix + name)
+    path = report.write_excel(tmp_path / "r.xlsx", content)
+    wb = openpyxl.load_workbook(path)
+    assert not [c for ws in wb.worksheets for row in ws.iter_rows() for c in row if c.data_type == "f"]
+    assert json.loads(report.json_text(content))["title"] == prefix + title  # JSON keeps the text exactly
+
+
+@SETTINGS
+@given(body=st.lists(st.lists(_cell, min_size=0, max_size=9), min_size=1, max_size=8),
+       sep=st.sampled_from([",", ";", "\t"]))
+def test_ragged_and_semicolon_csv(tmp_path, body, sep):
+    zs = [0.0, 0.5, 1.0, 1.5]
+    rows = [["x"] + zs] + body
+    path = tmp_path / "r.csv"
+    path.write_text("\n".join(sep.join(str(c) for c in r) for r in rows), encoding="utf-8")
+    try:
+        engine.load_hull(path, draft=1.0, L=10.0)
+    except engine.InputError as exc:
+        if sep != ",":
+            assert "delimiter" in exc.problems[0].allowed  # the first thing said is the delimiter
+        else:
+            assert all(p.field and p.allowed for p in exc.problems)
+    else:
+        assert sep == ","
+
+
+def _s175_xlsx(path, formula_rows=()):
+    import openpyxl
+    from seasheet.engine.hull.offsets import s175_path
+
+    lines = s175_path().read_text(encoding="utf-8").splitlines()
+    wb = openpyxl.Workbook()
+    ws = wb.active
+    for ln in lines:
+        cells = ln.split(",") if not ln.startswith("#") else [ln]
+        if cells[0].strip().isdigit():
+            cells = [cells[0]] + [float(v) for v in cells[1:]]
+            if ws.max_row + 1 in formula_rows:
+                cells[2] = f"={cells[2]}+0"
+        ws.append(cells)
+    wb.save(path)
+    return path, ws.max_row
+
+
+@SMALL
+@given(st.data())
+def test_xlsx_with_formulas_and_a_stale_dimension(tmp_path, data):
+    import io
+    import zipfile
+
+    from seasheet.engine.hull.offsets import s175_path
+
+    n_formulas = data.draw(st.integers(0, 3))
+    path, n_rows = _s175_xlsx(tmp_path / "s.xlsx")
+    rows = set(data.draw(st.lists(st.integers(6, n_rows), min_size=n_formulas, max_size=n_formulas)))
+    path, n_rows = _s175_xlsx(tmp_path / "s.xlsx", rows)
+    last_row, last_col = data.draw(st.integers(1, n_rows)), data.draw(st.sampled_from("ABCD"))
+    out = io.BytesIO()
+    with zipfile.ZipFile(path) as zin, zipfile.ZipFile(out, "w") as zout:
+        for name in zin.namelist():
+            b = zin.read(name)
+            if name == "xl/worksheets/sheet1.xml":
+                b = re.sub(rb'<dimension ref="[^"]*"', f'<dimension ref="A1:{last_col}{last_row}"'.encode(), b)
+            zout.writestr(name, b)
+    path.write_bytes(out.getvalue())
+    try:
+        hull = engine.load_hull(path, draft=9.5, x_positive="aft")
+    except engine.InputError as exc:
+        assert rows and "formula" in exc.problems[0].allowed  # only formulas make it an error
+    else:
+        assert not rows  # every row read, whatever the stale header says: the CSV's volume
+        want = engine.load_hull(s175_path(), draft=9.5, x_positive="aft").hydrostatics().volume
+        assert hull.hydrostatics().volume == pytest.approx(want, rel=1e-12)

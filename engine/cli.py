@@ -24,7 +24,7 @@ exit codes:
   0  success: every requested output written, every condition solved
   1  internal error (a bug: please report the traceback)
   2  invalid input or usage (the message names the option or field, its value and what is allowed)
-  3  a file could not be read or written (the message names it; no partial output is left behind)
+  3  a file (or stdout) could not be read or written (the message names it; no partial output is left behind)
   4  cancelled (Ctrl-C, SIGTERM or SIGHUP); outputs not yet written are not written
   5  outputs written, but some conditions could not be solved (left empty; listed on the Notes sheet)
 """

@@ -41,6 +41,9 @@ _EXPORTS = {
     "solve_section": ".bem2d",
     # strip theory
     "StripResult": ".results",
+    "SteadyResult": ".results",
+    "ConditionGrid": ".results",
+    "concat_results": ".results",
     "solve_strip": ".pipeline",
     "iter_strip": ".pipeline",
     # simplified formulas
@@ -52,6 +55,9 @@ _EXPORTS = {
     "steady_forces": ".farfield",
     "SteadyForces": ".farfield",
     "FarFieldOptions": ".farfield",
+    # the labelled result model (engine/variables.py, engine/dataset.py)
+    "variables": ".variables",
+    "read_netcdf": ".dataset",
     # reports and exports (docs/report.md)
     "write_excel": ".report",
     "write_json": ".report",
@@ -67,7 +73,7 @@ def __getattr__(name: str):
     except KeyError:
         raise AttributeError(f"module 'seasheet.engine' has no attribute {name!r}") from None
     module = importlib.import_module(modname, __name__)
-    value = module if name == "constants" else getattr(module, name)
+    value = module if name in ("constants", "variables") else getattr(module, name)
     globals()[name] = value
     return value
 

@@ -17,8 +17,8 @@ import numpy as np
 from . import constants
 from .errors import Cancelled, InputError
 from .model import Conditions, Progress, StripOptions
+from .results import ConditionGrid, StripResult
 from .strip import exciting, radiation, restoring, to_g
-from .strip.encounter import encounter_frequency
 from .strip.motions import mass_matrix, roll_damping, solve_motions, system_matrix
 from .strip.sections import end_walls, section_data
 
@@ -97,8 +97,6 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     hull: engine.Hull; conditions: engine.Conditions; options: engine.StripOptions (defaults if None);
     rho, g: None means the hull's density and the default gravity of engine.constants.
     """
-    from .results import StripResult
-
     _check(hull, conditions, options)
     options = StripOptions() if options is None else options
     rho, g = constants.resolve(hull.rho if rho is None else rho, g)
@@ -122,15 +120,10 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
         options.end_terms == "include" and (walls.x.size > 0 or not sections_close(sec)))
 
     # conditions (n_s, n_h, n_w) flattened in C order
-    shape = conditions.shape
-    Fn = np.asarray(conditions.froude, float)
-    beta_h = np.radians(np.asarray(conditions.headings_deg, float))
-    lam = np.asarray(conditions.wavelength_ratios, float) * L
-    FF, BB, LL = np.meshgrid(Fn, beta_h, lam, indexing="ij")
-    U = (FF * math.sqrt(g * L)).ravel()
-    beta = BB.ravel()
-    k0 = (2.0 * np.pi / LL).ravel()
-    omega0, omega, region = encounter_frequency(k0, U, beta, g)
+    grid = ConditionGrid.from_conditions(conditions, L, g)
+    shape, U, beta, k0 = grid.shape, grid.U, grid.beta, grid.k0
+    omega, region = grid.omega_e.ravel(), grid.region.ravel()
+    omega0 = np.sqrt(g * k0)
     n_cond = omega.size
 
     failures: list[tuple[tuple[int, int, int], str]] = []
@@ -260,16 +253,18 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     elif closed:
         notes.append("the strip sections do not close the body (their n_x ds dx do not integrate to zero): the "
                      "Froude-Krylov n1 terms are those of the closed body (docs/strip.md, Ends)")
-    result = StripResult(
-        shape=shape, froude=Fn, headings_deg=np.asarray(conditions.headings_deg, float),
-        wavelength_ratios=np.asarray(conditions.wavelength_ratios, float), rho=rho, g=g, L=L,
-        B=float(part.B), omega0=omega0, omega=omega, region=region, U=U, beta=beta, k0=k0,
-        fk_o=FK, fk_ends_o=FK_ends, exciting_o=E_o, exciting_g=E_g, rao_g=X_g, rao_o=X_o,
-        added_mass=a_g, damping=b_g, added_mass_o=a_o, damping_o=b_o, restoring=C_g,
-        transfer=R, mass=mass, volume=float(hs.volume), waterplane_area=float(hs.waterplane_area),
-        x=sec.x, kochin=koch, kochin7=koch7, kochin7_nsm=koch7n, failed=failed, failures=failures,
-        notes=notes, particulars=part, options=options,
-    )
+    arrays = dict(added_mass=a_g, damping=b_g, added_mass_o=a_o, damping_o=b_o,
+                  froude_krylov=FK @ R.T, froude_krylov_o=FK, froude_krylov_ends=FK_ends @ R.T,
+                  froude_krylov_ends_o=FK_ends,
+                  exciting=np.stack([E_g[m] for m in exciting.METHODS], axis=-2),
+                  exciting_o=np.stack([E_o[m] for m in exciting.METHODS], axis=-2),
+                  rao=np.stack([X_g[m] for m in exciting.METHODS], axis=-2),
+                  rao_o=np.stack([X_o[m] for m in exciting.METHODS], axis=-2),
+                  kochin=koch, kochin7=koch7, kochin7_nsm=koch7n, failed=failed)
+    scalars = dict(rho=rho, B=float(part.B), mass=mass, volume=float(hs.volume),
+                     waterplane_area=float(hs.waterplane_area), section_x=sec.x)
+    result = StripResult(grid, arrays, C_g, scalars, particulars=part, options=options, notes=notes,
+                         failures=failures)
     yield Progress(total, total, "done")
     return result
 

@@ -1,119 +1,273 @@
-"""Labelled results of the strip theory (API.md "Strip theory"): what plots and Excel read.
+"""Labelled results of the strip theory (API.md "Strip theory"): an immutable record.
 
 Arrays lead with (n_speed, n_heading, n_wavelength); SI; axes of seed 001 (x forward, y starboard,
 z down, origin O at midship on the waterline); time factor e^{iω_e t} with the SIGNED encounter
 frequency ω_e (negative where the ship overtakes the waves, seed 001 Note 1 region III); complex
 amplitudes per unit wave amplitude, phase referred to ζ_a e^{iω_e t} at O. Forces, coefficients and
 motions are about G unless a name says ``_o`` / ``about="O"``.
+
+A result never changes once built: its ``notes`` and ``failures`` are complete then, accessors return
+copies, and the steady forces come from the pure function :func:`engine.farfield.steady_forces`
+(cached once, on the far-field inputs), whose notes and failures :meth:`StripResult.steady` returns
+beside the values. ``to_xarray()`` gives the labelled dataset (names, units and long names from
+:mod:`engine.variables`); :func:`concat_results` joins runs that differ only in their wavelengths.
 """
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, replace
+
 import numpy as np
 
 from .errors import InputError
+from .variables import DOF, VARIABLES
+from .variables import unit as _unit
 
-DOF = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+LABELS = {name: (v.long_name, v.units) for name, v in VARIABLES.items()}
+"""{name: (long name, unit)} of :data:`engine.variables.VARIABLES` (kept for readers of the first step)."""
 
-LABELS = {
-    # name: (long name, unit); per-DOF units in UNITS_DOF
-    "froude_krylov": ("Froude-Krylov force about G per wave amplitude", "DOF"),
-    "froude_krylov_ends": ("Froude-Krylov force on the immersed end walls alone about G", "DOF"),
-    "exciting": ("Wave exciting force about G per wave amplitude", "DOF"),
-    "rao": ("Motion amplitude per wave amplitude about G", "RAO"),
-    "added_mass": ("Added mass about G", "COEF_A"),
-    "damping": ("Wave damping about G", "COEF_B"),
-    "restoring": ("Hydrostatic restoring about G", "COEF_C"),
-    "omega": ("Wave frequency ω0", "rad/s"),
-    "omega_e": ("Encounter frequency ω_e (signed, seed 001 Note 1)", "rad/s"),
-    "wavelength_ratios": ("Wavelength over ship length λ/L", "-"),
-    "headings_deg": ("Wave heading β (180° head seas)", "deg"),
-    "froude": ("Froude number U/√(gL)", "-"),
-    "added_resistance": ("Added resistance per wave amplitude squared (+ opposing motion)", "N/m²"),
-    "sway_force": ("Steady sway force per wave amplitude squared (+ starboard)", "N/m²"),
-    "yaw_moment": ("Steady yaw moment per wave amplitude squared (+ bow to starboard)", "N·m/m²"),
+METHODS = ("exact", "nsm", "stf")
+STEADY_METHODS = ("exact", "nsm")
+MOTIONS = ("free", "fixed")
+
+
+@dataclass(frozen=True, eq=False)
+class ConditionGrid:
+    """Speeds × headings × wavelengths of a run, and what follows from them (seed 001 (1), (3), Note 1).
+
+    ``omega`` is the wave frequency ω0 (n_wavelength,); ``omega_e`` the signed encounter frequency on
+    the grid. ``U``, ``beta``, ``k0`` are flat (n_cond,) in C order of (speed, heading, wavelength).
+    """
+
+    froude: np.ndarray
+    headings_deg: np.ndarray
+    wavelength_ratios: np.ndarray
+    L: float
+    g: float
+    U: np.ndarray
+    beta: np.ndarray
+    k0: np.ndarray
+    omega: np.ndarray
+    omega_e: np.ndarray
+    region: np.ndarray
+
+    @classmethod
+    def from_conditions(cls, conditions, L: float, g: float) -> ConditionGrid:
+        """The grid of ``engine.Conditions`` for a ship of length ``L`` (m) in gravity ``g`` (m/s²)."""
+        from .strip.encounter import encounter_frequency
+
+        Fn = np.asarray(conditions.froude, float)
+        hd = np.asarray(conditions.headings_deg, float)
+        wl = np.asarray(conditions.wavelength_ratios, float)
+        FF, BB, LL = np.meshgrid(Fn, np.radians(hd), wl * L, indexing="ij")
+        U = (FF * math.sqrt(g * L)).ravel()
+        beta = BB.ravel()
+        k0 = (2.0 * np.pi / LL).ravel()
+        omega0, omega_e, region = encounter_frequency(k0, U, beta, g)
+        shape = FF.shape
+        return cls(Fn, hd, wl, float(L), float(g), U, beta, k0, omega0.reshape(shape)[0, 0].copy(),
+                   omega_e.reshape(shape), region.reshape(shape))
+
+    @property
+    def shape(self) -> tuple:
+        """(n_speed, n_heading, n_wavelength)."""
+        return (self.froude.size, self.headings_deg.size, self.wavelength_ratios.size)
+
+    @property
+    def n(self) -> int:
+        """Number of conditions."""
+        return int(np.prod(self.shape))
+
+    def index(self, c) -> tuple[int, int, int]:
+        """(i_speed, i_heading, i_wavelength) of flat condition ``c``, as plain ints."""
+        return tuple(int(i) for i in np.unravel_index(int(c), self.shape))
+
+
+# per-condition arrays of a StripResult: name -> trailing shape (the leading one is the grid's)
+_ARRAYS = {
+    "added_mass": (6, 6), "damping": (6, 6), "added_mass_o": (6, 6), "damping_o": (6, 6),
+    "froude_krylov": (6,), "froude_krylov_o": (6,), "froude_krylov_ends": (6,), "froude_krylov_ends_o": (6,),
+    "exciting": (3, 6), "exciting_o": (3, 6), "rao": (3, 6), "rao_o": (3, 6),
+    "kochin": (None, 4), "kochin7": (None, 2), "kochin7_nsm": (None, 2), "failed": (),
 }
-"""{name: (long name, unit)}; unit "DOF"/"RAO"/"COEF_*" means per DOF, see :data:`UNITS_DOF`."""
+"""Exciting forces and motions carry a method axis in the order of :data:`METHODS`; the Kochin arrays
+(seed 001 (116)-(131)) one per section."""
 
-UNITS_DOF = {
-    "DOF": ("N/m", "N/m", "N/m", "N·m/m", "N·m/m", "N·m/m"),
-    "RAO": ("m/m", "m/m", "m/m", "rad/m", "rad/m", "rad/m"),
-}
 
-_METHODS = ("exact", "nsm", "stf")
-_STEADY_METHODS = ("exact", "nsm")
-_MOTIONS = ("free", "fixed")
+@dataclass(frozen=True, eq=False)
+class SteadyResult:
+    """Steady wave forces of one (method, motion) on the result's grid, with their notes and failures."""
+
+    added_resistance: np.ndarray
+    """R̄/ζa², N/m², + opposing forward motion (seed 001 (146))."""
+    sway_force: np.ndarray
+    """Ȳ/ζa², N/m², + toward starboard (seed 001 (147) gives −Ȳ)."""
+    yaw_moment: np.ndarray
+    """N̄/ζa², N·m/m², + bow to starboard (seed 001 (148))."""
+    method: str
+    motion: str
+    notes: tuple = ()
+    """The far field's notes (end treatment, why conditions are NaN)."""
+    failures: tuple = ()
+    """(index tuple, reason) of the conditions whose motions are solved but whose steady forces are NaN."""
 
 
 class StripResult:
-    """The result of :func:`engine.solve_strip`; see the module docstring for conventions."""
+    """The result of :func:`engine.solve_strip`; see the module docstring for conventions.
+
+    Parameters
+    ----------
+    grid : ConditionGrid
+        The conditions of the run.
+    arrays : dict
+        {name: array} for every name of ``_ARRAYS``, shaped grid.shape + trailing shape.
+    restoring : ndarray (6, 6)
+        Hydrostatic restoring about G.
+    constants : dict
+        rho (kg/m³), B (m), mass (kg), volume (m³), waterplane_area (m²), section_x ((n_sec,) m).
+    particulars, options
+        The hull's particulars and the run's engine.StripOptions.
+    notes, failures
+        Complete at construction: what the run assumed, and (index tuple, reason) of conditions left NaN.
+    """
 
     labels = LABELS
     dof_names = DOF
 
-    def __init__(self, *, shape, froude, headings_deg, wavelength_ratios, rho, g, L, B, omega0, omega,
-                 region, U, beta, k0, fk_o, fk_ends_o, exciting_o, exciting_g, rao_g, rao_o, added_mass, damping,
-                 added_mass_o, damping_o, restoring, transfer, mass, volume, waterplane_area, x, kochin,
-                 kochin7, kochin7_nsm, failed, failures, notes, particulars, options=None):
-        self.shape = tuple(shape)
-        r = lambda a, tail=(): np.asarray(a).reshape(self.shape + tail)  # noqa: E731
-        self.froude = np.asarray(froude, float)
-        self.headings_deg = np.asarray(headings_deg, float)
-        self.wavelength_ratios = np.asarray(wavelength_ratios, float)
-        self.rho, self.g, self.L, self.B = float(rho), float(g), float(L), float(B)
-        self.omega = np.asarray(omega0).reshape(self.shape)[0, 0].copy()
-        self.omega_e = r(omega)
-        self.encounter_region = r(region)
-        """Note 1's region per condition: 'head', 'beam', 'I', 'II', 'III' or 'zero'."""
-        self.speed = self.froude * np.sqrt(self.g * self.L)
-        self._R = np.asarray(transfer)
-        self._fk_o = r(fk_o, (6,))
-        self._fk_ends_o = r(fk_ends_o, (6,))
-        self._exc_o = {m: r(v, (6,)) for m, v in exciting_o.items()}
-        self._exc_g = {m: r(v, (6,)) for m, v in exciting_g.items()}
-        self._rao_g = {m: r(v, (6,)) for m, v in rao_g.items()}
-        self._rao_o = {m: r(v, (6,)) for m, v in rao_o.items()}
-        self.added_mass = r(added_mass, (6, 6))
-        self.damping = r(damping, (6, 6))
-        self.added_mass_o = r(added_mass_o, (6, 6))
-        """Added mass about O (midship, waterline)."""
-        self.damping_o = r(damping_o, (6, 6))
-        """Wave damping about O."""
-        self.restoring = np.asarray(restoring, float)
-        self.mass, self.volume, self.waterplane_area = float(mass), float(volume), float(waterplane_area)
+    def __init__(self, grid: ConditionGrid, arrays: dict, restoring, constants: dict, *, particulars=None,
+                 options=None, notes=(), failures=()):
+        missing = set(_ARRAYS) - set(arrays)
+        if missing:
+            raise InputError.single("arrays", sorted(missing), "every per-condition array of a StripResult")
+        self._grid = grid
+        self._a = {}
+        for name, tail in _ARRAYS.items():
+            a = np.array(arrays[name], copy=True)
+            a = a.reshape(grid.shape + (a.shape[-len(tail):] if tail else ()))
+            a.flags.writeable = False
+            self._a[name] = a
+        self._restoring = np.array(restoring, float)
+        self._restoring.flags.writeable = False
+        c = dict(constants)
+        self.rho, self.g, self.L, self.B = float(c["rho"]), grid.g, grid.L, float(c["B"])
+        self.mass, self.volume, self.waterplane_area = float(c["mass"]), float(c["volume"]), float(c["waterplane_area"])
+        self._section_x = np.asarray(c["section_x"], float)
         self.particulars = particulars
         self.options = options
         """The engine.StripOptions of the run (end_terms says how immersed ends were treated)."""
-        self.failed = r(failed)
-        self.failures = list(failures)
-        self.notes = list(notes)
-        self._flat = dict(U=np.asarray(U), beta=np.asarray(beta), k0=np.asarray(k0), omega0=np.asarray(omega0),
-                          omega=np.asarray(omega), x=np.asarray(x), kochin=kochin, kochin7=kochin7,
-                          kochin7_nsm=kochin7_nsm, failed=np.asarray(failed))
+        self._notes = tuple(notes)
+        self._failures = tuple(sorted((tuple(int(v) for v in i), str(r)) for i, r in failures))
         self._kochin_inputs = None
-        self._steady = {}
+        self._parts = ()  # the runs a concat_results joined: their steady forces are joined, not recomputed
 
-    # --- forces and motions -------------------------------------------------------------------
+    # --- the grid -----------------------------------------------------------------------------
+    @property
+    def grid(self) -> ConditionGrid:
+        """The run's :class:`ConditionGrid`."""
+        return self._grid
+
+    @property
+    def shape(self) -> tuple:
+        """(n_speed, n_heading, n_wavelength)."""
+        return self._grid.shape
+
+    @property
+    def froude(self) -> np.ndarray:
+        """(n_speed,) Froude numbers."""
+        return self._grid.froude.copy()
+
+    @property
+    def headings_deg(self) -> np.ndarray:
+        """(n_heading,) wave headings β, deg (180 head seas)."""
+        return self._grid.headings_deg.copy()
+
+    @property
+    def wavelength_ratios(self) -> np.ndarray:
+        """(n_wavelength,) λ/L."""
+        return self._grid.wavelength_ratios.copy()
+
+    @property
+    def omega(self) -> np.ndarray:
+        """(n_wavelength,) wave frequency ω0, rad/s."""
+        return self._grid.omega.copy()
+
+    @property
+    def omega_e(self) -> np.ndarray:
+        """Signed encounter frequency on the grid, rad/s (seed 001 (3), Note 1)."""
+        return self._grid.omega_e.copy()
+
+    @property
+    def encounter_region(self) -> np.ndarray:
+        """Note 1's region per condition: 'head', 'beam', 'I', 'II', 'III' or 'zero'."""
+        return self._grid.region.copy()
+
+    @property
+    def speed(self) -> np.ndarray:
+        """(n_speed,) ship speed U = Fn √(gL), m/s."""
+        return self._grid.froude * math.sqrt(self.g * self.L)
+
+    @property
+    def notes(self) -> list:
+        """What the run assumed or adjusted (complete when the result is built)."""
+        return list(self._notes)
+
+    @property
+    def failures(self) -> list:
+        """(index tuple, reason) for every condition left NaN by the run; empty when all solved."""
+        return list(self._failures)
+
+    @property
+    def failed(self) -> np.ndarray:
+        """Bool on the grid: the conditions left NaN."""
+        return self._a["failed"].copy()
+
+    # --- coefficients, forces and motions -----------------------------------------------------
     @staticmethod
-    def _method(method, allowed=_METHODS):
+    def _method(method, allowed=METHODS):
         if method not in allowed:
             raise InputError.single("method", method, "one of " + ", ".join(repr(m) for m in allowed))
-        return method
+        return allowed.index(method)
 
     @staticmethod
     def _about(about):
         if about not in ("G", "O"):
             raise InputError.single("about", about, "'G' (centre of gravity) or 'O' (midship, waterline)")
-        return about
+        return "" if about == "G" else "_o"
+
+    @property
+    def added_mass(self) -> np.ndarray:
+        """Added mass about G, real (…, 6, 6), seed 001 (57)-(63) moved to G (to_g.py)."""
+        return self._a["added_mass"].copy()
+
+    @property
+    def damping(self) -> np.ndarray:
+        """Wave damping about G, real (…, 6, 6)."""
+        return self._a["damping"].copy()
+
+    @property
+    def added_mass_o(self) -> np.ndarray:
+        """Added mass about O (midship, waterline)."""
+        return self._a["added_mass_o"].copy()
+
+    @property
+    def damping_o(self) -> np.ndarray:
+        """Wave damping about O."""
+        return self._a["damping_o"].copy()
+
+    @property
+    def restoring(self) -> np.ndarray:
+        """Hydrostatic restoring about G, real (6, 6), seed 001 (84), (103)."""
+        return self._restoring.copy()
 
     @property
     def froude_krylov(self) -> np.ndarray:
         """Froude-Krylov force about G, complex (…, 6), seed 001 (65)-(68), (99)."""
-        return self._fk_o @ self._R.T
+        return self._a["froude_krylov"].copy()
 
     def froude_krylov_about(self, about="G") -> np.ndarray:
         """Froude-Krylov force about G or O (midship, waterline)."""
-        return self.froude_krylov if self._about(about) == "G" else self._fk_o.copy()
+        return self._a["froude_krylov" + self._about(about)].copy()
 
     @property
     def froude_krylov_ends(self) -> np.ndarray:
@@ -121,115 +275,201 @@ class StripResult:
 
         With ``StripOptions.end_terms`` 'include' (default) or 'closed' it is part of ``froude_krylov``,
         ``exciting`` and ``rao`` (through the closed-body n1 terms); with 'seed' it is not (seed 001's strip
-        sum, THEORY.md trap 9). Zero for a hull whose end stations have no immersed area.
+        sum; docs/strip.md, Ends). Zero for a hull whose end stations have no immersed area.
         """
-        return self._fk_ends_o @ self._R.T
+        return self._a["froude_krylov_ends"].copy()
 
     def exciting(self, method="exact", about="G") -> np.ndarray:
         """Total wave exciting force, complex (…, 6): ``method`` in 'exact', 'nsm', 'stf'."""
         m = self._method(method)
-        return (self._exc_g if self._about(about) == "G" else self._exc_o)[m].copy()
+        return self._a["exciting" + self._about(about)][..., m, :].copy()
 
     def rao(self, method="exact", about="G") -> np.ndarray:
         """Motions per unit wave amplitude, complex (…, 6), m/m and rad/m, with that method's force."""
         m = self._method(method)
-        return (self._rao_g if self._about(about) == "G" else self._rao_o)[m].copy()
+        return self._a["rao" + self._about(about)][..., m, :].copy()
 
     # --- far field ----------------------------------------------------------------------------
     @property
     def kochin_inputs(self):
         """The far-field inputs (engine.farfield.KochinInputs): 2D Kochin functions, motions about O."""
-        if self._kochin_inputs is None:
+        if self._kochin_inputs is None:  # derived once from the immutable arrays
             from .farfield.inputs import KochinInputs
 
-            f = self._flat
-            n = f["omega"].size
+            gr, n = self._grid, self._grid.n
+            rao_o = self._a["rao_o"].reshape(n, 3, 6)
             self._kochin_inputs = KochinInputs(
-                x=f["x"], L=self.L, B=self.B, g=self.g, U=f["U"], omega0=f["omega0"], omega=f["omega"],
-                beta=f["beta"], kochin_rad=f["kochin"], kochin_dif_exact=f["kochin7"],
-                kochin_dif_nsm=f["kochin7_nsm"], motions_exact=self._rao_o["exact"].reshape(n, 6),
-                motions_nsm=self._rao_o["nsm"].reshape(n, 6), failed=f["failed"],
+                x=self._section_x, L=self.L, B=self.B, g=self.g, U=gr.U, omega0=np.sqrt(self.g * gr.k0),
+                omega=gr.omega_e.reshape(n), beta=gr.beta, kochin_rad=self._a["kochin"].reshape(n, -1, 4),
+                kochin_dif_exact=self._a["kochin7"].reshape(n, -1, 2),
+                kochin_dif_nsm=self._a["kochin7_nsm"].reshape(n, -1, 2), motions_exact=rao_o[:, 0],
+                motions_nsm=rao_o[:, 1], failed=self._a["failed"].reshape(n),
             )
         return self._kochin_inputs
 
-    def _steady_force(self, which, method, motion, options=None):
-        self._method(method, _STEADY_METHODS)
-        if motion not in _MOTIONS:
+    def steady(self, method="exact", motion="free", options=None) -> SteadyResult:
+        """Added resistance, steady sway force and yaw moment of one (method, motion), with their notes and
+        the conditions they leave NaN (seed 001 (146)-(151)). ``method`` 'exact' or 'nsm'; ``motion``
+        'free' or 'fixed'; ``options`` an engine.FarFieldOptions. Pure: the result does not change."""
+        from .farfield import FarFieldOptions, steady_forces
+
+        self._method(method, STEADY_METHODS)
+        if motion not in MOTIONS:
             raise InputError.single("motion", motion, "'free' or 'fixed'")
-        if options is not None:
-            from .farfield import FarFieldOptions
+        if options is not None and not isinstance(options, FarFieldOptions):
+            raise InputError.single("options", options, "an engine.farfield.FarFieldOptions or None")
+        names = ("added_resistance", "sway_force", "yaw_moment")
+        if self._parts:  # each condition's steady force is independent of the others (docs/farfield.md)
+            sub = [p.steady(method, motion, options) for p in self._parts]
+            vals = {n: np.concatenate([getattr(s, n) for s in sub], axis=2) for n in names}
+            notes = tuple(dict.fromkeys(n for s in sub for n in s.notes))
+        else:
+            out = steady_forces(self.kochin_inputs, method, motion, self.rho, options=options)
+            vals = {n: np.asarray(getattr(out, n), float).reshape(self.shape).copy() for n in names}
+            notes = tuple(f"steady forces ({method}, {motion}): {n}" for n in getattr(out, "notes", ()))
+        return SteadyResult(method=method, motion=motion, notes=notes, failures=self._steady_failures(vals),
+                            **vals)
 
-            if not isinstance(options, FarFieldOptions):
-                raise InputError.single("options", options, "an engine.farfield.FarFieldOptions or None")
-            options = None if options == FarFieldOptions() else options
-        key = (method, motion) if options is None else (method, motion, options)  # FarFieldOptions is hashable
-        if key not in self._steady:
-            try:
-                from .farfield import steady_forces
-            except ImportError as exc:
-                raise NotImplementedError(
-                    "steady wave forces need engine.farfield.steady_forces, which is not available yet") from exc
-            self._steady[key] = steady_forces(self.kochin_inputs, method, motion, self.rho, options=options)
-            self._list_steady_nan(key, self._steady[key])
-        out = self._steady[key]
-        val = out[which] if isinstance(out, dict) else getattr(out, which)
-        return np.asarray(val, float).reshape(self.shape)
-
-    def _list_steady_nan(self, key, out):
-        """Conditions whose motions are solved but whose steady forces came back NaN go to ``.failures``
-        (reason "steady forces only: …") and the far field's notes to ``.notes`` (API.md: .failures lists
-        every condition left NaN)."""
+    def _steady_failures(self, vals) -> tuple:
+        """Conditions whose motions are solved but whose steady forces are NaN, with the reason."""
         from .farfield.steady import LAMBDA_MIN
 
-        get = (lambda n: out[n]) if isinstance(out, dict) else (lambda n: getattr(out, n))
         bad = np.zeros(self.shape, bool)
-        for name in ("added_resistance", "sway_force", "yaw_moment"):
-            bad |= ~np.isfinite(np.asarray(get(name), float).reshape(self.shape))
-        bad &= ~self.failed
-        listed = {tuple(i) for i, _ in self.failures}
-        tau = self.speed[:, None, None] * self.omega_e / self.g
+        for v in vals.values():
+            bad |= ~np.isfinite(v)
+        bad &= ~self._a["failed"]
+        omega_e = self._grid.omega_e
+        tau = self.speed[:, None, None] * omega_e / self.g
+        out = []
         for i in map(tuple, np.argwhere(bad)):
-            if i in listed:
-                continue
-            if self.omega_e[i] == 0:
+            if omega_e[i] == 0:
                 why = "encounter frequency ω = 0 (Note 1 (N.4)), where seed 001 (146)-(148) are singular"
             elif abs(abs(tau[i]) - 0.25) <= 1e-9:
                 why = "|τ| = U|ω|/g = 1/4, where seed 001 (146)-(148) are singular"
-            elif self.wavelength_ratios[i[2]] < LAMBDA_MIN:
+            elif self._grid.wavelength_ratios[i[2]] < LAMBDA_MIN:
                 why = (f"λ/L below {LAMBDA_MIN:g}: the far-field quadrature would need O(k0·L) nodes and no "
                        "strip discretisation resolves such a wave")
             else:
                 why = "the far field returned no value"
-            self.failures.append((tuple(int(v) for v in i), f"steady forces only (motions are solved): {why}"))
-        self.failures.sort(key=lambda f: f[0])
-        for n in (out.get("notes", ()) if isinstance(out, dict) else getattr(out, "notes", ())):
-            line = f"steady forces ({key[0]}, {key[1]}): {n}"
-            if line not in self.notes:
-                self.notes.append(line)
+            out.append((tuple(int(v) for v in i), f"steady forces only (motions are solved): {why}"))
+        return tuple(out)
 
     def added_resistance(self, method="exact", motion="free", options=None) -> np.ndarray:
         """Added resistance per ζ_a², N/m², positive opposing forward motion, seed 001 (146)-(151).
-        ``options``: engine.farfield.FarFieldOptions (e.g. ``end_treatment="cutoff"``); cached per options."""
-        return self._steady_force("added_resistance", method, motion, options)
+        ``options``: engine.farfield.FarFieldOptions (e.g. ``end_treatment="cutoff"``)."""
+        return self.steady(method, motion, options).added_resistance
 
     def sway_force(self, method="exact", motion="free", options=None) -> np.ndarray:
         """Steady sway force per ζ_a², N/m², positive toward +y (starboard); ``options`` as above."""
-        return self._steady_force("sway_force", method, motion, options)
+        return self.steady(method, motion, options).sway_force
 
     def yaw_moment(self, method="exact", motion="free", options=None) -> np.ndarray:
         """Steady yaw moment per ζ_a², N·m/m², positive about +z (bow to starboard); ``options`` as above."""
-        return self._steady_force("yaw_moment", method, motion, options)
+        return self.steady(method, motion, options).yaw_moment
 
-    # --- labels -------------------------------------------------------------------------------
+    # --- labels and the labelled dataset ------------------------------------------------------
     def unit(self, name, dof=None) -> str:
         """Unit of a result name (per DOF where it depends on the DOF index 0..5)."""
-        u = LABELS[name][1]
-        if u in UNITS_DOF:
-            return UNITS_DOF[u][dof] if dof is not None else "per DOF"
-        if u.startswith("COEF"):
-            return "per DOF pair"
-        return u
+        u = VARIABLES[name].units
+        if u.startswith("DOF:") and dof is None:
+            return "per DOF pair" if u in ("DOF:added_mass", "DOF:damping", "DOF:restoring") else "per DOF"
+        if u in ("DOF:added_mass", "DOF:damping", "DOF:restoring"):
+            return _unit(name, dof[0], dof[1]) if isinstance(dof, tuple) else "per DOF pair"
+        return _unit(name, dof, dof)
+
+    def to_xarray(self, steady: bool = True, options=None):
+        """The labelled dataset (xarray.Dataset) of this result, in Capytaine's manner.
+
+        Coordinates ``froude``, ``heading_deg``, ``wavelength_ratio`` (with ``omega``, ``omega_e``),
+        ``influenced_dof``, ``dof``, ``exciting_method`` ('exact', 'nsm', 'stf'), ``motion`` ('free', 'fixed');
+        every variable has ``long_name`` and ``units`` from :mod:`engine.variables`; complex values stay
+        complex. ``steady=True`` adds the steady forces of every (method, motion) (NaN for 'stf', which
+        has none of its own), computed with ``options`` (engine.FarFieldOptions).
+        """
+        from .dataset import build, condition_coords
+
+        gr, a = self._grid, self._a
+        arrays = {n: a[n] for n in ("added_mass", "damping", "added_mass_o", "damping_o", "froude_krylov",
+                                    "froude_krylov_ends", "exciting", "rao")}
+        arrays["scattering"] = a["exciting"] - a["froude_krylov"][..., None, :]
+        arrays["restoring"] = self._restoring
+        arrays["failed"] = a["failed"]
+        arrays["encounter_region"] = gr.region
+        notes = list(self._notes)
+        failures = [f"{i}: {r}" for i, r in self._failures]
+        if steady:
+            for name in ("added_resistance", "sway_force", "yaw_moment"):
+                arrays[name] = np.full(self.shape + (3, 2), np.nan)
+            for im, m in enumerate(STEADY_METHODS):
+                for jm, mo in enumerate(MOTIONS):
+                    s = self.steady(m, mo, options)
+                    for name in ("added_resistance", "sway_force", "yaw_moment"):
+                        arrays[name][..., im, jm] = getattr(s, name)
+                    notes += [n for n in s.notes if n not in notes]
+                    failures += [f"{i}: {r}" for i, r in s.failures]
+        coords = condition_coords(gr.froude, gr.headings_deg, gr.wavelength_ratios, gr.omega, gr.omega_e)
+        coords["speed"] = ("froude", self.speed, {"long_name": VARIABLES["speed"].long_name, "units": "m/s"})
+        attributes = {"result": "strip theory (Kashiwagi's INSM, seed 001)", "rho": self.rho, "g": self.g,
+                      "L": self.L, "B": self.B, "mass": self.mass, "volume": self.volume,
+                      "waterplane_area": self.waterplane_area, "notes": notes, "failures": failures}
+        if self.options is not None:
+            attributes["options"] = repr(self.options)
+        return build(arrays, coords, methods=METHODS, motions=MOTIONS if steady else None, attributes=attributes)
+
+    def to_netcdf(self, path, steady: bool = True) -> None:
+        """Write :meth:`to_xarray` to a NetCDF file (complex values split as Capytaine does), atomically."""
+        from .dataset import write_netcdf
+
+        write_netcdf(self.to_xarray(steady), path)
+
+    def to_dataframe(self, steady: bool = True):
+        """The long table (pandas.DataFrame) of :meth:`to_xarray`, complex values as re/im columns."""
+        from .dataset import to_dataframe
+
+        return to_dataframe(self.to_xarray(steady))
 
     def __repr__(self) -> str:
-        return (f"StripResult(shape={self.shape}, froude={self.froude.tolist()}, "
-                f"failures={len(self.failures)})")
+        return (f"StripResult(shape={self.shape}, froude={self._grid.froude.tolist()}, "
+                f"failures={len(self._failures)})")
+
+
+def concat_results(results, dim: str = "wavelength_ratio") -> StripResult:
+    """One StripResult from runs of the same hull, options and speeds × headings that differ only in
+    their wavelengths (the GUI runs the wavelengths in parts so curves fill in). One part is returned
+    as it is."""
+    parts = [r for r in results if r is not None]
+    if dim != "wavelength_ratio":
+        raise InputError.single("dim", dim, "'wavelength_ratio' (runs split along the wavelengths)")
+    if not parts:
+        raise InputError.single("results", results, "at least one StripResult")
+    if len(parts) == 1:
+        return parts[0]
+    first = parts[0]
+    for p in parts[1:]:
+        if not (np.array_equal(p._grid.froude, first._grid.froude)
+                and np.array_equal(p._grid.headings_deg, first._grid.headings_deg)
+                and np.array_equal(p._section_x, first._section_x) and p.rho == first.rho and p.L == first.L):
+            raise InputError.single("results", "runs on different hulls, speeds or headings",
+                                    "runs that differ only in their wavelengths")
+    grids = [p._grid for p in parts]
+    n_w = np.cumsum([0] + [gr.wavelength_ratios.size for gr in grids])
+
+    def flat(name):  # a flat (n_cond,) array of each grid, joined along the wavelength axis
+        return np.concatenate([getattr(gr, name).reshape(gr.shape) for gr in grids], axis=2).ravel()
+
+    g0 = first._grid
+    grid = replace(g0, wavelength_ratios=np.concatenate([gr.wavelength_ratios for gr in grids]),
+                   omega=np.concatenate([gr.omega for gr in grids]), U=flat("U"), beta=flat("beta"), k0=flat("k0"),
+                   omega_e=np.concatenate([gr.omega_e for gr in grids], axis=2),
+                   region=np.concatenate([gr.region for gr in grids], axis=2))
+    arrays = {n: np.concatenate([p._a[n] for p in parts], axis=2) for n in _ARRAYS}
+    notes, failures = [], []
+    for k, p in enumerate(parts):
+        notes += [n for n in p._notes if n not in notes]
+        failures += [((i, j, w + int(n_w[k])), r) for (i, j, w), r in p._failures]
+    constants = dict(rho=first.rho, B=first.B, mass=first.mass, volume=first.volume,
+                     waterplane_area=first.waterplane_area, section_x=first._section_x)
+    out = StripResult(grid, arrays, first._restoring, constants, particulars=first.particulars,
+                      options=first.options, notes=notes, failures=failures)
+    out._parts = tuple(parts)
+    return out

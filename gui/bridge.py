@@ -203,6 +203,13 @@ def iter_strip(hull, conditions, options, rho=None):
     return _guard(fn, "engine.iter_strip", hull, conditions, options, rho=rho)
 
 
+def combine_strip(parts):
+    """One StripResult from the parts of a run split along the wavelengths (engine.concat_results), or
+    None when no part has finished; one part is returned as it is."""
+    parts = [p for p in parts if p is not None]
+    return engine.concat_results(parts) if parts else None
+
+
 STRIP_METHODS = ("exact", "nsm", "stf")
 STEADY = (("added_resistance", "sway_force", "yaw_moment"), ("exact", "nsm"), ("free", "fixed"))
 

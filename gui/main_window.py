@@ -41,7 +41,6 @@ from seasheet import engine
 from . import bridge, curves, files
 from .models import GridOffsetsModel, OffsetsModel, RecordModel, grid_to_points, parse_float, points_to_grid
 from .plots import PlotTab, SectionsTab
-from .stacked import combine
 from .widgets import BlockMeter, BodyPlan, CompareTable, ConventionsDialog, HullView, SheetView
 from .worker import RunController
 
@@ -1134,7 +1133,7 @@ class MainWindow(QMainWindow):
     def _on_run_partial(self, k, result):
         self._new_parts.append(result)
         self.strip_parts = list(self._new_parts)
-        self.strip = combine(self.strip_parts)
+        self.strip = bridge.combine_strip(self.strip_parts)
         self.strip_conditions = self._run_cond
         self.redraw()
         self.strip_updated.emit()
@@ -1143,7 +1142,7 @@ class MainWindow(QMainWindow):
         drawn = len(results) == len(self._new_parts)  # every part already arrived (and was drawn)
         self.strip_parts = list(results)
         if not drawn:
-            self.strip = combine(self.strip_parts)
+            self.strip = bridge.combine_strip(self.strip_parts)
         self.last_run_seconds = time.perf_counter() - self._run_t0
         fails = list(getattr(self.strip, "failures", []) or [])
         self.say_run(f"strip run finished in {self.last_run_seconds:.1f} s"

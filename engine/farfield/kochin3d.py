@@ -66,11 +66,12 @@ def strength_parts(inputs: KochinInputs, method: str = "exact"):
     X = inputs.motions_exact if method == "exact" else inputs.motions_nsm  # (n_cond, 6) about O
     omega = np.asarray(inputs.omega, dtype=float)
     fac = (omega * inputs.omega0 / inputs.g)[:, None]  # ωω0/g, (137)
+    s1, m2, s3, m4 = (inputs.kochin_rad[..., j] for j in range(4))
+    # ω = 0 (Note 1 (N.4)) is a failed condition, NaN throughout: its U/(iω) must not warn
     with np.errstate(divide="ignore", invalid="ignore"):
         lever = x[None, :] - (inputs.U / (1j * omega))[:, None]  # x − U/(iω), (134)
-    s1, m2, s3, m4 = (inputs.kochin_rad[..., j] for j in range(4))
-    q_rad = -fac * (X[:, 0:1] * s1 + X[:, 2:3] * s3 - X[:, 4:5] * lever * s3)  # (134), (138)
-    m_rad = -fac * (X[:, 1:2] * m2 + X[:, 3:4] * m4 + X[:, 5:6] * lever * m2)
+        q_rad = -fac * (X[:, 0:1] * s1 + X[:, 2:3] * s3 - X[:, 4:5] * lever * s3)  # (134), (138)
+        m_rad = -fac * (X[:, 1:2] * m2 + X[:, 3:4] * m4 + X[:, 5:6] * lever * m2)
     return dif[..., 0], dif[..., 1], q_rad, m_rad, ell
 
 

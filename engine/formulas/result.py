@@ -169,13 +169,12 @@ class FormulaResult:
             return self.seed_frame[name] * scale
         return getattr(self, name) * scale
 
-    def added_resistance(self, method: str = "stawave2", *, L_E=None, L_R=None, T_A=None, T_F=None):
-        """Empirical added resistance R_AW/ζ_a² (N/m²), + opposing forward motion.
+    def added_resistance_with_notes(self, method: str = "stawave2", *, L_E=None, L_R=None, T_A=None, T_F=None):
+        """Empirical added resistance R_AW/ζ_a² (N/m², + opposing forward motion) and its range notes.
 
-        ``method``: "stawave2" (ITTC 7.5-04-01-01.1 / ISO 15016; NaN beyond ±45° off the bow) or
-        "liu2020" (Liu & Papanikolaou 2020, head to beam). L_E, L_R (entrance and run, m) default
-        from the power-law waterline (2.4); T_A, T_F (trim) default to level keel. Out-of-range
-        inputs warn (RangeWarning) and are appended to ``notes``.
+        Returns ``(values, notes)``: values on the result's grid and a tuple of the method's range notes
+        (returned beside the value: the result itself does not change). ``method`` and the keywords as
+        :meth:`added_resistance`.
         """
         p = self.particulars
         k_yy = self.kyy
@@ -193,8 +192,77 @@ class FormulaResult:
             )
         else:
             raise InputError.single("method", method, "'stawave2' or 'liu2020'")
+        return np.broadcast_to(r, self.shape).copy(), tuple(problems)
+
+    def added_resistance(self, method: str = "stawave2", *, L_E=None, L_R=None, T_A=None, T_F=None):
+        """Empirical added resistance R_AW/ζ_a² (N/m²), + opposing forward motion.
+
+        ``method``: "stawave2" (ITTC 7.5-04-01-01.1 / ISO 15016; NaN beyond ±45° off the bow) or
+        "liu2020" (Liu & Papanikolaou 2020, head to beam). L_E, L_R (entrance and run, m) default
+        from the power-law waterline (2.4); T_A, T_F (trim) default to level keel. Out-of-range
+        inputs warn (RangeWarning); :meth:`added_resistance_with_notes` returns them beside the values.
+        """
+        r, problems = self.added_resistance_with_notes(method, L_E=L_E, L_R=L_R, T_A=T_A, T_F=T_F)
         for msg in problems:
-            if msg not in self.notes:
-                self.notes.append(msg)
             warnings.warn(msg, RangeWarning, stacklevel=2)
-        return np.broadcast_to(r, self.shape).copy()
+        return r
+
+    def to_xarray(self, added_resistance: bool = True):
+        """The labelled dataset (xarray.Dataset), with the strip result's names (engine.variables).
+
+        DOFs heave and pitch; ``added_mass``, ``damping`` (influenced_dof, dof) with the couplings A35 = A53,
+        B35 = B53 (docs/formulas.md (M4)); ``froude_krylov``, ``scattering``, ``exciting`` (influenced_dof);
+        ``rao`` (dof); ``scattering_beam`` (seed 000 (4.15)); ``formula_added_resistance`` (resistance_method
+        'stawave2', 'liu2020') when ``added_resistance``; its range notes go to the ``notes`` attribute
+        (no warning is raised here). Complex values stay complex; engine convention (``convention``).
+        """
+        from ..dataset import build, condition_coords
+
+        def pair(a, b, c, d):  # [[a, b], [c, d]] on the grid
+            return np.stack([np.stack([a, b], -1), np.stack([c, d], -1)], -2)
+
+        g = self.shape
+        full = lambda a: np.broadcast_to(np.asarray(a), g)  # noqa: E731
+        A35 = full(self.A35 if self.A35 is not None else np.full(g, np.nan))
+        B35 = full(self.B35 if self.B35 is not None else np.full(g, np.nan))
+        cdims = ("froude", "heading_deg", "wavelength_ratio")
+        arrays = {
+            "added_mass": pair(full(self.A33), A35, A35, full(self.A55)),
+            "damping": pair(full(self.B33), B35, B35, full(self.B55)),
+            "froude_krylov": np.stack([full(self.E3FK), full(self.E5FK)], -1),
+            "scattering": (cdims + ("influenced_dof",), np.stack([full(self.E3S), full(self.E5S)], -1)),
+            "exciting": (cdims + ("influenced_dof",), np.stack([full(self.E3), full(self.E5)], -1)),
+            "rao": (cdims + ("dof",), np.stack([full(self.rao_heave), full(self.rao_pitch)], -1)),
+            "scattering_beam": full(self.E3S_beam),
+        }
+        notes = list(self.notes)
+        methods = None
+        if added_resistance:
+            methods = ("stawave2", "liu2020")
+            vals = []
+            for m in methods:
+                v, extra = self.added_resistance_with_notes(m)
+                vals.append(v)
+                notes += [f"added resistance ({m}): {n}" for n in extra]
+            arrays["formula_added_resistance"] = np.stack(vals, -1)
+        coords = condition_coords(self.froude, self.headings_deg, self.wavelength_ratios, self.omega, self.omega_e)
+        r = self.restoring
+        attributes = {"result": "simplified formulas (Matsui et al., seed 000, completed)", "rho": self.rho,
+                      "g": self.g, "L": float(self.particulars.L), "B": float(self.particulars.B),
+                      "mass": float(self.mass), "inertia55": float(self.inertia55), "kyy": float(self.kyy),
+                      "C33": float(r.C33), "C35": float(r.C35), "C53": float(r.C53), "C55": float(r.C55),
+                      "notes": notes, "assumptions": list(self.assumptions)}
+        return build(arrays, coords, dofs={"influenced_dof": ("heave", "pitch"), "dof": ("heave", "pitch")},
+                     resistance_methods=methods, attributes=attributes)
+
+    def to_netcdf(self, path) -> None:
+        """Write :meth:`to_xarray` to a NetCDF file (complex values split as Capytaine does), atomically."""
+        from ..dataset import write_netcdf
+
+        write_netcdf(self.to_xarray(), path)
+
+    def to_dataframe(self):
+        """The long table (pandas.DataFrame) of :meth:`to_xarray`, complex values as re/im columns."""
+        from ..dataset import to_dataframe
+
+        return to_dataframe(self.to_xarray())

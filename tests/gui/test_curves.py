@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from seasheet.gui import curves
 from seasheet.gui.models import _grid_to_points, format_list, parse_float, parse_list, tsv_block
-from seasheet.gui.stacked import StackedStrip, combine
 
 
 def test_at_points_hits_interpolates_and_refuses_to_extrapolate():
@@ -40,36 +39,6 @@ def test_complex_parts():
     np.testing.assert_allclose(curves.complex_part(v, "abs"), [math.sqrt(2), 2.0])
     np.testing.assert_allclose(curves.complex_part(v, "phase"), [45.0, 180.0])
     np.testing.assert_allclose(curves.complex_part(v, "imag"), [1.0, 0.0])
-
-
-class FakePart:
-    """Two wavelengths of a (1, 2, n_w) sweep."""
-
-    def __init__(self, wl, offset):
-        n = len(wl)
-        self.wavelength_ratios = np.array(wl)
-        self.omega = np.sqrt(2 * np.pi * 9.8 / (np.array(wl) * 2.0))
-        self.omega_e = np.arange(2 * n, dtype=float).reshape(1, 2, n) + offset
-        self.added_mass = np.arange(2 * n * 36, dtype=float).reshape(1, 2, n, 6, 6) + offset
-        self.restoring = np.eye(6)
-        self.froude = np.array([0.1])
-        self.failures = [((0, 1, 1), "reason")] if offset else []
-
-    def rao(self, method="exact"):
-        return np.full((1, 2, len(self.wavelength_ratios), 6), complex(self.omega_e.sum()))
-
-
-def test_stacked_parts_concatenate_along_the_wavelengths():
-    a, b = FakePart([0.5, 0.7], 0.0), FakePart([1.0, 1.5], 100.0)
-    s = StackedStrip([a, b])
-    np.testing.assert_array_equal(s.wavelength_ratios, [0.5, 0.7, 1.0, 1.5])
-    np.testing.assert_array_equal(s.omega, np.concatenate([a.omega, b.omega]))
-    assert s.added_mass.shape == (1, 2, 4, 6, 6)
-    np.testing.assert_array_equal(s.added_mass[:, :, 2:], b.added_mass)
-    assert s.rao("exact").shape == (1, 2, 4, 6)
-    assert s.restoring is a.restoring
-    assert s.failures == [((0, 1, 3), "reason")]  # index moved past the first part's 2 wavelengths
-    assert combine([a]) is a and combine([]) is None
 
 
 def test_parsing_lists_ranges_and_decimal_commas():

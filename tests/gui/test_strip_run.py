@@ -6,7 +6,6 @@ import time
 import numpy as np
 import pytest
 from seasheet.gui import bridge
-from seasheet.gui.stacked import StackedStrip, combine
 from seasheet.gui.worker import RunController
 
 from seasheet import engine
@@ -59,7 +58,7 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
     assert "failed" not in kinds and "cancelled" not in kinds
     # the curves are the engine's numbers for these conditions, parts joined in order
     res = w.strip
-    assert isinstance(res, StackedStrip)
+    assert isinstance(res, engine.StripResult)  # the parts joined by engine.concat_results
     np.testing.assert_allclose(res.wavelength_ratios, [0.5, 1.0, 1.5])
     x, y = w.tabs["Coefficients"].data("A33", "strip")
     np.testing.assert_allclose(x, [0.5, 1.0, 1.5])
@@ -81,7 +80,7 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
 
 @needs_strip
 def test_parts_join_to_the_single_run(make_window, qtbot, cell, small):
-    """StackedStrip over two parts equals one engine run over all wavelengths (the same numbers)."""
+    """Two parts joined by engine.concat_results equal one engine run over all wavelengths (the same numbers)."""
     w = make_window(parts=2)
     small(w)
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
@@ -92,7 +91,7 @@ def test_parts_join_to_the_single_run(make_window, qtbot, cell, small):
     np.testing.assert_allclose(two.rao("exact"), one.rao("exact"), rtol=1e-10, atol=1e-14)
     np.testing.assert_allclose(two.omega_e, one.omega_e, rtol=1e-13)
     np.testing.assert_allclose(two.exciting("nsm"), one.exciting("nsm"), rtol=1e-10, atol=1e-12)
-    assert combine([one]) is one
+    assert bridge.combine_strip([one]) is one and bridge.combine_strip([None]) is None
 
 
 def test_cancel_stops_at_the_next_yield(qtbot):

@@ -1,0 +1,149 @@
+"""Labelled results as ``xarray.Dataset``: building them, NetCDF files and long tables.
+
+Every result's ``to_xarray()`` builds its dataset with :func:`build`, labelled from
+:mod:`engine.variables`. Complex values stay complex in memory; in a NetCDF file they are split along
+a dimension ``complex`` with coordinates ``"re"``, ``"im"``, as Capytaine does
+(``capytaine.io.xarray.separate_complex_values``), and :func:`read_netcdf` joins them again. The files
+are NetCDF-3 (written by scipy, no further dependency), which every NetCDF reader opens, xarray's and
+Capytaine's included.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from .variables import CONDITION_DIMS, DOF, VARIABLES, attrs
+
+CONVENTION = (
+    "SI; seed 001 axes (x forward, y starboard, z down, origin O at midship on the waterline); time factor "
+    "exp(+iω_e t); complex amplitudes per unit wave amplitude ζ_a, phase referred to ζ_a e^{iω_e t} at O; "
+    "forces, coefficients and motions about G unless a name ends in _o; β = 180° head seas; "
+    "added_mass[influenced_dof=i, dof=j] is the force in DOF i per unit acceleration in DOF j"
+)
+"""The conventions every result dataset states in its ``convention`` attribute (API.md)."""
+
+
+def _xr():
+    import xarray  # lazy: importing the engine stays cheap
+
+    return xarray
+
+
+def condition_coords(froude, headings_deg, wavelength_ratios, omega, omega_e) -> dict:
+    """The coordinates every result dataset carries: the three condition dimensions, ω0 and ω_e."""
+    c = {"froude": np.asarray(froude, float), "heading_deg": np.asarray(headings_deg, float),
+         "wavelength_ratio": np.asarray(wavelength_ratios, float)}
+    out = {k: (k, v, attrs(k)) for k, v in c.items()}
+    out["omega"] = ("wavelength_ratio", np.asarray(omega, float), attrs("omega"))
+    out["omega_e"] = (CONDITION_DIMS, np.asarray(omega_e, float), attrs("omega_e"))
+    return out
+
+
+def build(arrays: dict, coords: dict, *, dofs: dict | None = None, methods=None, motions=None,
+          resistance_methods=None, attributes: dict | None = None):
+    """A labelled dataset: ``arrays`` {variable name: array} shaped as :data:`engine.variables.VARIABLES`
+    says, on ``coords`` (from :func:`condition_coords`); ``dofs`` {dimension: DOF names} where a result
+    carries only some DOFs (the formula side: heave and pitch); ``methods``, ``motions``, ``resistance_methods``
+    the coordinates of those dimensions."""
+    xr = _xr()
+    coords = dict(coords)
+    dofs = dofs or {}
+    for dim in ("influenced_dof", "dof"):
+        coords[dim] = (dim, list(dofs.get(dim, DOF)))
+    if methods is not None:
+        coords["exciting_method"] = ("exciting_method", list(methods))
+    if resistance_methods is not None:
+        coords["resistance_method"] = ("resistance_method", list(resistance_methods))
+    if motions is not None:
+        coords["motion"] = ("motion", list(motions))
+    data = {}
+    for name, value in arrays.items():
+        v = VARIABLES[name]
+        dims = (CONDITION_DIMS if v.conditions else ()) + tuple(v.dims)
+        if isinstance(value, tuple):  # (dims, values): a result with fewer dimensions (one method only)
+            dims, value = value
+        data[name] = (dims, np.asarray(value), attrs(name))
+    ds = xr.Dataset(data, coords=coords)
+    ds.attrs.update({"convention": CONVENTION, **(attributes or {})})
+    return ds
+
+
+def split_complex(ds):
+    """The dataset with every complex variable split along a ``complex`` dimension ("re", "im")."""
+    out = ds.copy()
+    for name, var in ds.data_vars.items():
+        if np.iscomplexobj(var.values):
+            parts = np.stack([var.values.real, var.values.imag], axis=-1)
+            out[name] = (var.dims + ("complex",), parts, var.attrs)
+    if "complex" in out.dims:
+        out = out.assign_coords(complex=("complex", ["re", "im"]))
+    return out
+
+
+def merge_complex(ds):
+    """Inverse of :func:`split_complex`: variables with a ``complex`` dimension become complex again."""
+    if "complex" not in ds.dims:
+        return ds
+    out = ds.copy()
+    for name, var in ds.data_vars.items():
+        if "complex" in var.dims:
+            re = var.sel(complex="re", drop=True)
+            im = var.sel(complex="im", drop=True)
+            out[name] = (re.dims, re.values + 1j * im.values, var.attrs)
+    return out.drop_dims("complex", errors="ignore").drop_vars("complex", errors="ignore")
+
+
+_LIST_ATTRS = ("notes", "failures", "assumptions")
+"""Attributes that hold a list of lines: JSON text in a NetCDF file, a list again when read."""
+
+
+def _plain_attrs(ds):
+    """NetCDF attributes hold numbers and text only: lists become text, None is dropped, bools become ints."""
+    def clean(a):
+        out = {}
+        for k, v in a.items():
+            if v is None:
+                continue
+            if isinstance(v, bool):
+                v = int(v)
+            elif isinstance(v, (list, tuple)):
+                v = json.dumps([str(x) for x in v], ensure_ascii=False)
+            out[k] = v
+        return out
+
+    ds = ds.copy()
+    ds.attrs = clean(ds.attrs)
+    for name in list(ds.variables):
+        ds[name].attrs = clean(ds[name].attrs)
+    return ds
+
+
+def write_netcdf(ds, path) -> None:
+    """Write a result dataset to NetCDF (complex values split, Capytaine's layout), atomically."""
+    from .report.atomic import atomic_write_bytes
+
+    data = _plain_attrs(split_complex(ds)).to_netcdf(engine="scipy")  # NetCDF-3 bytes
+    atomic_write_bytes(path, bytes(data), "path")
+
+
+def read_netcdf(path):
+    """Read a result dataset written by :func:`write_netcdf` (or any NetCDF file), complex values joined."""
+    xr = _xr()
+    with xr.open_dataset(path, engine="scipy") as ds:
+        out = merge_complex(ds.load())
+    for k in _LIST_ATTRS:
+        if isinstance(out.attrs.get(k), str) and out.attrs[k].startswith("["):
+            out.attrs[k] = json.loads(out.attrs[k])
+    for name in list(out.variables):  # NetCDF-3 text comes back as objects: str arrays again
+        v = out[name]
+        if v.dtype == object and all(isinstance(x, str) for x in v.values.ravel()):
+            out[name] = v.astype(str)
+    return out
+
+
+def to_dataframe(ds):
+    """The long table of a dataset: one row per coordinate combination, complex values as real and
+    imaginary columns (``name_re``, ``name_im``), so it writes to CSV and reads in any tool."""
+    return split_complex(ds).to_dataframe()

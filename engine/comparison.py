@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import InputError, RangeWarning
+from .variables import nondim_factor
 
 # name -> (seed 000 non-dimensional form, how to scale): quantities compared on both sides
 _QUANTITIES = ("A33", "A55", "B33", "B55", "E3S", "E5S", "E3FK", "E5FK", "E3S_beam", "rao_heave", "rao_pitch",
@@ -157,8 +158,9 @@ def strip_value(strip, name, method="exact") -> np.ndarray:
 
 def plain_scale(name, *, L, B, rho, g, k0):
     """Non-dimensional factor of the quantities scaled without the formula's K: X3/ζ_a, X5/(k0ζ_a),
-    R_AW/(ρgζ_a²B²/L). ``k0`` broadcasts against the (n_speed, n_heading, n_wavelength) grid."""
-    return {"rao_heave": 1.0, "rao_pitch": 1 / k0, "added_resistance": L / (rho * g * B**2)}[name]
+    R_AW/(ρgζ_a²B²/L) (engine.variables.nondim_factor). ``k0`` broadcasts against the grid."""
+    key = {"rao_heave": "T", "rao_pitch": "R", "added_resistance": "R'"}[name]
+    return nondim_factor(key, L=L, B=B, rho=rho, g=g, k0=k0)
 
 
 def compare(hull, conditions, strip=None, formulas=None, *, method="exact", ar_method="liu2020",

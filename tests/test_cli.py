@@ -183,10 +183,7 @@ def _fake_iter_strip(failures=True, cancel_at=None):
             if cancel_at == i:
                 raise KeyboardInterrupt
             yield Progress(i, 3, "2D sections" if i < 2 else "synthesis")
-        sr = FakeStrip(cond, np.random.default_rng(0))
-        if not failures:
-            sr.failures = []
-        return sr
+        return FakeStrip(cond, np.random.default_rng(0), failures=failures)
     return fake
 
 

@@ -236,7 +236,8 @@ def test_strip_run_region_iii_steady_forces(wigley_run):
             assert np.allclose(Y[0, 2], -Y[0, 1], rtol=0, atol=1e-8 * s)
             assert np.allclose(N[0, 2], -N[0, 1], rtol=0, atol=1e-8 * s * L)
     assert not any("steady forces only" in why for _, why in r.failures)
-    assert any("region III" in n for n in r.notes)
+    st = r.steady("exact", "free")
+    assert not st.failures and any("region III" in n for n in st.notes)  # the far field's notes, beside the values
 
 
 def test_strip_result_passes_far_field_options(wigley_run):
@@ -253,8 +254,8 @@ def test_strip_result_passes_far_field_options(wigley_run):
     np.testing.assert_array_equal(Nc, direct.yaw_moment.reshape(r.shape))
     # and different from the default at U > 0 (the cut-off drops the short longitudinal waves)
     assert np.abs(Rc - base).max() > 1e-4 * np.abs(base).max()
-    assert (("exact", "fixed", cut) in r._steady) and (("exact", "fixed") in r._steady)
-    assert any("cutoff" in n for n in r.notes)
+    assert any("cutoff" in n for n in r.steady("exact", "fixed", options=cut).notes)
+    assert not any("cutoff" in n for n in r.notes)  # reading a steady force leaves the result as it was
     with pytest.raises(engine.InputError) as e:
         r.added_resistance("exact", "fixed", options={"end_treatment": "cutoff"})
     assert e.value.problems[0].field == "options"

@@ -67,9 +67,8 @@ def test_notes_say_which_treatment_and_why(runs):
     none = steady_forces_all(r.kochin_inputs, r.rho, FarFieldOptions(end_treatment="none"))[("exact", "free")]
     (line,) = [n for n in none.notes if "end station" in n]
     assert "depend on n_fourier" in line and "'auto'" in line
-    # and through the public API: StripResult.notes carries the far field's notes
-    r.added_resistance()
-    assert any("'cutoff'" in n and "end station" in n for n in r.notes)
+    # and through the public API: StripResult.steady returns the far field's notes beside the values
+    assert any("'cutoff'" in n and "end station" in n for n in r.steady().notes)
 
 
 def test_open_end_is_a_per_condition_decision(runs):

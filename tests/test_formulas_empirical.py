@@ -79,7 +79,8 @@ def test_stawave2_sector_and_ranges():
     with pytest.warns(engine.RangeWarning, match="45°"):
         ar = r.added_resistance("stawave2")
     assert np.isfinite(ar[0, 0, 0]) and ar[0, 1, 0] == ar[0, 0, 0] and np.isnan(ar[0, 2, 0])
-    assert any("45°" in n for n in r.notes)
+    values, notes = r.added_resistance_with_notes("stawave2")  # the notes beside the value
+    assert any("45°" in n for n in notes) and np.array_equal(values, ar, equal_nan=True)
     # the modified Wigley model (L = 2 m) is outside L_pp > 75 m
     p = engine.Particulars(**dict(SHIP, L=2.0, B=0.3, d=0.125, xf=0.0, GML=2.0, kyy=0.5))
     with warnings.catch_warnings():

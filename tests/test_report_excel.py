@@ -1,103 +1,95 @@
 """The Excel report: structure, units, charts, and every number read back equal to its source.
 
-The writer is tested against stand-in results that carry the attribute names of shared/API.md
-(FormulaResult, StripResult) with arbitrary numbers, so each cell can be traced to one array
-element; the real engines are exercised end to end in test_cli.py.
+The writer is tested against results (FormulaResult, StripResult records) built from arbitrary numbers,
+so each cell can be traced to one array element; the real engines are exercised end to end in
+test_cli.py.
 """
 
 from __future__ import annotations
 
 import math
+import types
 
 import numpy as np
 import openpyxl
 import pytest
 from seasheet.engine import report
+from seasheet.engine.formulas.result import FormulaResult
 from seasheet.engine.report import excel
+from seasheet.engine.results import ConditionGrid, SteadyResult, StripResult
 
 from seasheet import engine
 
 # ------------------------------------------------------------------------------ stand-in results
 
-class FakeFormula:
-    """Duck-typed FormulaResult (API.md names) with arbitrary smooth numbers."""
+class FakeFormula(FormulaResult):
+    """A FormulaResult (API.md names) carrying arbitrary smooth numbers; its empirical added resistance is
+    a stand-in too, so each cell traces to one array element."""
 
-    def __init__(self, shape, rng):
+    @classmethod
+    def make(cls, conditions, rng, particulars=None):
+        shape = conditions.shape
         wl = np.linspace(0.3, 3.0, shape[2])[None, None, :]
         base = np.ones(shape)
-        self.A33 = base * (30.0 + 5.0 * np.cos(wl))
-        self.A55 = base * (6.0 + np.sin(wl))
-        self.B33 = base * 40.0 * np.exp(-((wl - 0.6) ** 2))
-        self.B55 = base * 9.0 * np.exp(-((wl - 0.7) ** 2))
-        self.E3S = base * (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 50.0
-        self.E5S = base * (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 10.0
-        self.E3FK = base * (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 400.0
-        self.E5FK = base * (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * 80.0
-        self.rao_heave = base * (1.0 - np.exp(-wl)) * np.exp(0.3j)
-        self.rao_pitch = base * (2 * np.pi / (wl * 2.0)) * (1.0 - np.exp(-wl)) * np.exp(-1.2j)
-        self._ar = {"stawave2": base * 100.0 * np.exp(-((wl - 1.0) ** 2)), "liu2020": base * 90.0 * np.exp(-wl)}
-        self.notes = ["Cb outside the fitted range (stand-in note)"]
-        self.rho, self.g = 1000.0, engine.constants.G
+        c = lambda scale: base * (rng.normal(size=shape) + 1j * rng.normal(size=shape)) * scale  # noqa: E731
+        g = engine.constants.G
+        omega = np.sqrt(g * 2 * np.pi / (np.asarray(conditions.wavelength_ratios) * 2.0))
+        ar = {"stawave2": base * 100.0 * np.exp(-((wl - 1.0) ** 2)), "liu2020": base * 90.0 * np.exp(-wl)}
+        return cls(particulars=particulars or engine.example_hull("modified-wigley").particulars,
+                   conditions=conditions, rho=1000.0, g=g, omega=omega, omega_e=np.broadcast_to(omega, shape) * 1.1,
+                   A33=base * (30.0 + 5.0 * np.cos(wl)), A55=base * (6.0 + np.sin(wl)),
+                   B33=base * 40.0 * np.exp(-((wl - 0.6) ** 2)), B55=base * 9.0 * np.exp(-((wl - 0.7) ** 2)),
+                   A35=base * 0.5 * np.sin(wl), B35=base * 0.7 * np.cos(wl),
+                   E3S=c(50.0), E5S=c(10.0), E3FK=c(400.0), E5FK=c(80.0), E3S_beam=c(40.0),
+                   rao_heave=base * (1.0 - np.exp(-wl)) * np.exp(0.3j),
+                   rao_pitch=base * (2 * np.pi / (wl * 2.0)) * (1.0 - np.exp(-wl)) * np.exp(-1.2j),
+                   restoring=types.SimpleNamespace(C33=4080.0, C35=-1.5, C53=-1.5, C55=3450.0),
+                   mass=42.0, inertia55=10.5, kyy=0.5, notes=["Cb outside the fitted range (stand-in note)"],
+                   assumptions=[], seed_frame={"stand-in added resistance": ar})
 
-    def added_resistance(self, method):
-        return self._ar[method]
+    def added_resistance_with_notes(self, method="stawave2", **kw):
+        return self.seed_frame["stand-in added resistance"][method], ()
 
 
-class FakeStrip:
-    """Duck-typed StripResult (API.md names) with arbitrary numbers and one failed condition."""
+class FakeStrip(StripResult):
+    """A StripResult (API.md names) built from arbitrary numbers with one failed condition; its steady
+    forces are stand-ins too."""
 
-    def __init__(self, conditions, rng, steady=True):
+    def __init__(self, conditions, rng, failures=True):
         shape = conditions.shape
-        self.froude, self.headings_deg, self.wavelength_ratios = (
-            conditions.froude, conditions.headings_deg, conditions.wavelength_ratios)
-        self.rho, self.g = 1000.0, engine.constants.G
-        self.omega = np.sqrt(self.g * 2 * np.pi / (np.asarray(self.wavelength_ratios) * 2.0))
-        self.omega_e = np.broadcast_to(self.omega, shape) * 1.1
-        m = rng.normal(size=shape + (6, 6))
-        self.added_mass = m * 20.0
-        self.damping = rng.normal(size=shape + (6, 6)) * 30.0
-        self.restoring = np.zeros((6, 6))
-        self.restoring[2, 2], self.restoring[2, 4], self.restoring[4, 4], self.restoring[3, 3] = 4080.0, -1.5, 3450.0, 16.0
-        cplx = lambda: rng.normal(size=shape + (6,)) + 1j * rng.normal(size=shape + (6,))  # noqa: E731
-        self.froude_krylov = cplx() * 300.0
-        self._exc = {m: cplx() * 300.0 for m in ("exact", "nsm", "stf")}
-        self._rao = {m: cplx() for m in ("exact", "nsm", "stf")}
-        self._steady = {(q, m, f): rng.normal(size=shape) * 50.0
-                        for q in ("R", "Y", "N") for m in ("exact", "nsm") for f in ("free", "fixed")}
-        self.steady = steady
+        grid = ConditionGrid.from_conditions(conditions, 2.0, engine.constants.G)
+        cplx = lambda *tail: rng.normal(size=shape + tail) + 1j * rng.normal(size=shape + tail)  # noqa: E731
+        arrays = dict(added_mass=rng.normal(size=shape + (6, 6)) * 20.0,
+                      damping=rng.normal(size=shape + (6, 6)) * 30.0,
+                      froude_krylov=cplx(6) * 300.0, froude_krylov_ends=np.zeros(shape + (6,), complex),
+                      exciting=cplx(3, 6) * 300.0, rao=cplx(3, 6),
+                      kochin=np.zeros(shape + (3, 4), complex), kochin7=np.zeros(shape + (3, 2), complex),
+                      kochin7_nsm=np.zeros(shape + (3, 2), complex), failed=np.zeros(shape, bool))
+        for name in ("added_mass", "damping", "froude_krylov", "froude_krylov_ends", "exciting", "rao"):
+            arrays[name + "_o"] = arrays[name]
         bad = (0, 0, min(1, shape[2] - 1))
-        for arr in (self.added_mass, self.damping):
-            arr[bad] = np.nan
-        for d in (self._exc, self._rao):
-            for v in d.values():
-                v[bad] = np.nan + 1j * np.nan
-        self.failures = [(bad, "stand-in: ω at an irregular frequency")]
+        for name in ("added_mass", "damping", "exciting", "rao"):
+            arrays[name][bad] = np.nan
+        restoring = np.zeros((6, 6))
+        restoring[2, 2], restoring[2, 4], restoring[4, 4], restoring[3, 3] = 4080.0, -1.5, 3450.0, 16.0
+        super().__init__(grid, arrays, restoring, dict(rho=1000.0, B=0.3, mass=42.0, volume=0.042,
+                                                       waterplane_area=0.4, section_x=np.linspace(-1, 1, 3)),
+                         failures=[(bad, "stand-in: ω at an irregular frequency")] if failures else [])
+        self._stand_in = {(q, m, f): rng.normal(size=shape) * 50.0
+                          for q in ("R", "Y", "N") for m in ("exact", "nsm") for f in ("free", "fixed")}
 
-    def exciting(self, method="exact"):
-        return self._exc[method]
-
-    def rao(self, method="exact"):
-        return self._rao[method]
-
-    def added_resistance(self, method="exact", motion="free"):
-        if not self.steady:
-            raise NotImplementedError("steady forces are not wired yet")
-        return self._steady[("R", method, motion)]
-
-    def sway_force(self, method="exact", motion="free"):
-        return self._steady[("Y", method, motion)]
-
-    def yaw_moment(self, method="exact", motion="free"):
-        return self._steady[("N", method, motion)]
+    def steady(self, method="exact", motion="free", options=None):
+        v = {q: self._stand_in[(q, method, motion)] for q in ("R", "Y", "N")}
+        return SteadyResult(v["R"], v["Y"], v["N"], method, motion)
 
 
-def fake_content(n_speed=1, n_heading=2, n_wl=7, seed=1, formula=True, strip=True, steady=True):
+def fake_content(n_speed=1, n_heading=2, n_wl=7, seed=1, formula=True, strip=True):
     rng = np.random.default_rng(seed)
     cond = engine.Conditions(froude=np.linspace(0.1, 0.2, n_speed), headings_deg=np.linspace(180, 135, n_heading),
                              wavelength_ratios=np.linspace(0.3, 3.0, n_wl))
     hull = engine.example_hull("modified-wigley")
-    fr = FakeFormula(cond.shape, rng) if formula else None
-    sr = FakeStrip(cond, rng, steady) if strip else None
+    fr = FakeFormula.make(cond, rng, hull.particulars) if formula else None
+    sr = FakeStrip(cond, rng) if strip else None
     c = report.build_content(hull, cond, formula=fr, strip=sr, hull_source="example 'modified-wigley'",
                              command="pytest")
     return c, fr, sr, cond
@@ -272,11 +264,11 @@ def test_absent_families_are_said_not_crashed(tmp_path):
     for name in ("Radiation", "Exciting", "Motions", "Steady forces", "Formula vs strip"):
         assert "strip results were not computed" in wb[name]["A2"].value, name
     assert not any(k and k.startswith("strip.") for k in _columns(wb["Radiation"]))
-    c2, *_ = fake_content(formula=False, steady=False)
+    c2, *_ = fake_content(formula=False)
     wb2 = openpyxl.load_workbook(report.write_excel(tmp_path / "s.xlsx", c2))
-    notes = [str(v) for row in wb2["Notes"].iter_rows(values_only=True) for v in row if v]
-    assert any("added resistance" in n and "not available" in n for n in notes), notes
-    assert any("irregular frequency" in n for n in notes)  # the stand-in failure is listed
+    text = [str(v) for row in wb2["Notes"].iter_rows(values_only=True) for v in row if v]
+    assert any("irregular frequency" in n for n in text)  # the stand-in failure is listed
+    assert "formula results were not computed" in str(wb2["Formula vs strip"]["A2"].value)
     with pytest.raises(engine.InputError):
         report.build_content(engine.example_hull("modified-wigley"), engine.Conditions(), formula=None, strip=None)
 
@@ -310,7 +302,6 @@ def test_key_results_at_the_check_points(tmp_path):
 def test_results_for_other_conditions_are_refused():
     c, fr, sr, cond = fake_content(n_wl=5)
     other = engine.Conditions(froude=0.1, headings_deg=180, wavelength_ratios=[1.0, 2.0])
-    sr.shape = cond.shape
     with pytest.raises(engine.InputError) as err:
         report.build_content(engine.example_hull("modified-wigley"), other, strip=sr)
     assert err.value.problems[0].field == "strip" and "(1, 1, 2)" in err.value.problems[0].allowed
@@ -321,7 +312,7 @@ def test_particulars_only_formula_report(tmp_path):
     rng = np.random.default_rng(3)
     part = engine.example_hull("modified-wigley").particulars
     cond = engine.Conditions(froude=0.2, headings_deg=180, wavelength_ratios=[0.5, 1.0])
-    fr = FakeFormula(cond.shape, rng)
+    fr = FakeFormula.make(cond, rng, part)
     wb = openpyxl.load_workbook(report.write_excel(tmp_path / "p.xlsx", hull=part, conditions=cond, formula=fr))
     text = [str(v) for row in wb["Summary"].iter_rows(values_only=True) for v in row if v is not None]
     assert "particulars only: no geometry" in text

@@ -169,3 +169,21 @@ def test_nondim_factors_are_the_seed_forms():
         K / (rho * B * L**3 * we))
     assert variables.nondim_factor("R'", L=L, B=B, rho=rho, g=g) == pytest.approx(L / (rho * g * B**2))
     assert variables.nondim_factor("R", L=L, B=B, rho=rho, g=g, k0=0.02) == pytest.approx(50.0)
+
+
+def test_steady_forces_have_one_cache(runs, monkeypatch):
+    # the far field computes all four (method, motion) once per set of inputs and options
+    # (engine/farfield/steady.py steady_forces_all); a StripResult keeps no second copy
+    from seasheet.engine.farfield import steady as steady_mod
+
+    hull, cond, _, _ = runs
+    s = engine.solve_strip(hull, cond, engine.StripOptions(n_panels=12))
+    real, count = steady_mod._compute, []
+    monkeypatch.setattr(steady_mod, "_compute", lambda *a: count.append(1) or real(*a))
+    first = s.added_resistance("exact", "free")
+    for m in ("exact", "nsm"):
+        for mo in ("free", "fixed"):
+            s.sway_force(m, mo)
+    s.to_xarray()
+    assert len(count) == 1 and np.array_equal(first, s.added_resistance("exact", "free"))
+    assert not any(k.startswith("_steady") for k in vars(s))

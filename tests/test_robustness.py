@@ -190,14 +190,14 @@ def test_zero_encounter_frequency_is_a_named_failure():
 
 def test_following_seas_steady_forces_finite_or_listed():
     # following seas at speed: ω ≤ 0 (Note 1 region III) at λ/L 0.2-0.5 and τ = 1/4 exactly; API.md:
-    # `.failures` lists every condition left NaN, with a reason (the steady-force call adds them)
+    # `.failures` lists every condition the motions leave NaN, and each SteadyResult those its forces leave NaN
     hull = HULLS["modified-wigley"]
     tau_quarter = 8 * math.pi * 0.3**2  # following seas: τ = Uω/g = 1/4 exactly at λ/L = 8π Fn²
     c = engine.Conditions(froude=0.3, headings_deg=[0.0, 30.0], wavelength_ratios=[0.2, 0.3, 0.5, 1.0, tau_quarter])
     r = engine.solve_strip(hull, c, OPTS)
     values = [fun() for fun in (r.added_resistance, r.sway_force, r.yaw_moment)]
     failed = np.zeros(c.shape, bool)
-    for i, reason in r.failures:
+    for i, reason in r.failures + list(r.steady().failures):
         assert isinstance(reason, str) and reason
         failed[tuple(i)] = True
     # τ = 1/4 exactly is singular in (146)-(148): NaN and listed, or a finite limit
@@ -460,8 +460,9 @@ def test_very_short_waves_run_clean():
             # at U = 0): NaN with a listed reason; every other value finite
             for v in (f(m), f(m, "fixed")):
                 assert np.all(np.isfinite(v[..., 1:])) and np.all(np.isnan(v[..., 0]))
-    short = [reason for index, reason in r.failures if index[2] == 0]
+    steady_failures = r.steady("nsm", "fixed").failures
+    short = [reason for index, reason in steady_failures if index[2] == 0]
     assert len(short) == 3 and all("λ/L below" in reason for reason in short)
-    assert all(index[2] == 0 for index, _ in r.failures)
+    assert all(index[2] == 0 for index, _ in steady_failures) and r.failures == []
     r0 = engine.solve_strip(hull, engine.Conditions(froude=0.0, headings_deg=90.0, wavelength_ratios=1e-3), OPTS)
     assert r0.failures == [] and np.isfinite(r0.sway_force()).all() and np.isfinite(r0.added_resistance()).all()

@@ -319,11 +319,12 @@ def test_steady_force_nans_are_listed():
     r = engine.solve_strip(hull, engine.Conditions(froude=0.3, headings_deg=0.0, wavelength_ratios=lam),
                            engine.StripOptions(n_panels=10))
     assert r.failures == [] and np.all(np.isfinite(r.rao()))
-    R = r.added_resistance()
-    listed = {i: why for i, why in r.failures}
+    st = r.steady()
+    R = st.added_resistance
+    listed = {i: why for i, why in st.failures}
     for i in map(tuple, np.argwhere(~np.isfinite(R))):
         assert "steady forces only" in listed[i]
     # region III (ω < 0) is solved since 1b4a498 (the conjugate flow at |ω|, heading β + π): finite, not listed
     assert np.isfinite(R[0, 0, 0]) and (0, 0, 0) not in listed and "1/4" in listed[(0, 0, 2)]
     assert (0, 0, 1) not in listed and np.isfinite(R[0, 0, 1])
-    assert any(n.startswith("steady forces (exact, free)") for n in r.notes)
+    assert any(n.startswith("steady forces (exact, free)") for n in st.notes) and r.failures == []

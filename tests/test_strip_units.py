@@ -155,7 +155,8 @@ def test_shapes_progress_and_far_field_inputs(small_hull, recorder):
     assert ki.kochin_rad.shape == (24, small_hull.n_sections + 1, 4) and ki.motions_exact.shape == (24, 6)
     np.testing.assert_allclose(ki.motions_exact.reshape(2, 3, 4, 6), res.rao("exact", about="O"))
     assert sum(len(c[0]) for c in recorder.calls) == 24  # every condition solved once, batched
-    assert res.labels["rao"][1] == "RAO" and res.unit("rao", 4) == "rad/m"
+    assert res.labels["rao"][1] == "DOF:motion" and res.unit("rao", 4) == "rad/m" and res.unit("rao", 2) == "m/m"
+    assert res.unit("added_mass", (2, 4)) == "kg·m" and res.unit("omega") == "rad/s"
     with pytest.raises(engine.InputError):
         res.exciting("fk")
     with pytest.raises(engine.InputError):

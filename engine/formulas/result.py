@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, RangeWarning
+from ..variables import nondim_factor
 from . import empirical
 
 # name -> (long name, unit): what plots, tables and Excel headers read (one place).
@@ -134,24 +135,13 @@ class FormulaResult:
         KA33, KA55, KB33, KB55 (or A33, A55, B33, B55): K/(ρBL), K/(ρBL³), K/(ρBLω_e), K/(ρBL³ω_e);
         E3S, E3FK, E3S_beam: 1/(ρgζ_aBL); E5S, E5FK: 1/(ρgζ_aBL²).
         """
-        p = self.particulars
-        rho, g, L, B = self.rho, self.g, p.L, p.B
-        K = self.K
-        we = np.abs(self.omega_e)  # seed 000's ω_e > 0 in the damping scale
-        with np.errstate(divide="ignore", invalid="ignore"):
-            scales = {
-                "A33": K / (rho * B * L), "A55": K / (rho * B * L**3),
-                "B33": K / (rho * B * L * we), "B55": K / (rho * B * L**3 * we),
-            }
-        for n in ("A33", "A55", "B33", "B55"):
-            scales["K" + n] = scales[n]
-        for n in ("E3S", "E3FK", "E3S_beam"):
-            scales[n] = 1.0 / (rho * g * B * L)
-        for n in ("E5S", "E5FK"):
-            scales[n] = 1.0 / (rho * g * B * L**2)
-        if name not in scales:
-            raise InputError.single("name", name, "one of " + ", ".join(scales))
-        return scales[name]
+        keys = {"A33": "KA33", "A55": "KA55", "B33": "KB33", "B55": "KB55", "E3S": "F", "E3FK": "F",
+                "E3S_beam": "F", "E5S": "M", "E5FK": "M"}
+        keys.update({"K" + n: keys[n] for n in ("A33", "A55", "B33", "B55")})
+        if name not in keys:
+            raise InputError.single("name", name, "one of " + ", ".join(keys))
+        p = self.particulars  # the one table of the seed forms: engine.variables.nondim_factor
+        return nondim_factor(keys[name], L=p.L, B=p.B, rho=self.rho, g=self.g, omega_e=self.omega_e)
 
     def nondim(self, name: str, frame: str = "seed000"):
         """Seed 000's non-dimensional form by name: KA33 = K·A33/(ρBL), KA55 = K·A55/(ρBL³),

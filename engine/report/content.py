@@ -1,10 +1,8 @@
 """What a report contains: labelled series with units, gathered once from the results.
 
 The Excel workbook, the JSON file and the CSV file are all written from one :class:`ReportContent`,
-so the three carry the same numbers. Results are read by duck typing against the names of
-``shared/API.md`` (``FormulaResult``: ``.A33`` …, ``StripResult``: ``.added_mass`` …); a family the
-result does not offer (an engine still being built, a method that raised) is left out and the reason
-is recorded in ``notes`` so every output can say so.
+so the three carry the same numbers. Both results are read through their labelled datasets
+(``to_xarray()``, the names of :mod:`engine.variables`), and units come from that one table.
 
 Every series has the leading dimensions (n_speed, n_heading, n_wavelength) of ``engine.Conditions``.
 """
@@ -20,8 +18,10 @@ import numpy as np
 
 from .. import constants
 from ..errors import InputError, RangeWarning
+from ..variables import DOF
+from ..variables import unit as var_unit
 
-DOF_NAMES = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+DOF_NAMES = DOF
 _ROT = (False, False, False, True, True, True)
 
 STRIP_EXCITING_METHODS = ("exact", "nsm", "stf")
@@ -174,19 +174,17 @@ class ReportContent:
 
 def _mat_unit(kind: str, j: int, k: int) -> str:
     """Unit of the (j, k) term of a 6×6 matrix; kind 'A' added mass, 'B' damping, 'C' restoring."""
-    n_rot = _ROT[j] + _ROT[k]
-    base = {"A": ("kg", "kg·m", "kg·m²"), "B": ("kg/s", "kg·m/s", "kg·m²/s"), "C": ("N/m", "N", "N·m")}[kind]
-    return base[n_rot]
+    return var_unit({"A": "added_mass", "B": "damping", "C": "restoring"}[kind], j, k)
 
 
 def force_unit(dof: int) -> str:
     """Unit of an exciting force (N/m) or moment (N·m/m) of DOF 0..5 per unit wave amplitude."""
-    return "N·m/m" if _ROT[dof] else "N/m"
+    return var_unit("exciting", influenced_dof=dof)
 
 
 def motion_unit(dof: int) -> str:
     """Unit of a motion RAO of DOF 0..5: m/m or rad/m."""
-    return "rad/m" if _ROT[dof] else "m/m"
+    return var_unit("rao", dof=dof)
 
 
 def force_symbol(dof: int) -> str:
@@ -317,33 +315,20 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
     beta = np.asarray(conditions.headings_deg, float)
     wl = np.asarray(conditions.wavelength_ratios, float)
     shape = (fn.size, beta.size, wl.size)
-    bad = []
-    for label, res in (("formula", formula), ("strip", strip)):
-        rshape = getattr(res, "shape", None) if res is not None else None
-        if rshape is not None and tuple(rshape) != shape:
-            bad.append((label, f"a result of shape {tuple(rshape)}",
-                        f"a result for these conditions, shape (n_speed, n_heading, n_wavelength) = {shape}"))
+    bad = [(label, f"a result of shape {tuple(res.shape)}",
+            f"a result for these conditions, shape (n_speed, n_heading, n_wavelength) = {shape}")
+           for label, res in (("formula", formula), ("strip", strip)) if res is not None and tuple(res.shape) != shape]
     if bad:
         raise InputError(bad)
 
-    src_rho = getattr(strip, "rho", None) or getattr(formula, "rho", None) or getattr(hull, "rho", None)
-    src_g = getattr(strip, "g", None) or getattr(formula, "g", None)
-    rho_v, g_v = constants.resolve(rho if rho is not None else src_rho, g if g is not None else src_g)
+    first = strip if strip is not None else formula  # the strip run's values win when both are present
+    rho_v, g_v = constants.resolve(rho if rho is not None else first.rho, g if g is not None else first.g)
     L = float(getattr(part, "L", math.nan))
     B = float(getattr(part, "B", math.nan))
     if not (math.isfinite(L) and L > 0):
         raise InputError.single("hull", hull, "a hull or Particulars with a length L > 0")
-
-    # frequencies: the strip run's when present, else seed 001 (3)
-    k0 = 2.0 * math.pi / (wl * L)                          # (n_wavelength,)
-    omega0 = np.sqrt(g_v * k0)
-    U = fn * math.sqrt(g_v * L)                            # (n_speed,)
-    omega_e = omega0[None, None, :] - k0[None, None, :] * U[:, None, None] * np.cos(np.radians(beta))[None, :, None]
-    for res in (formula, strip):  # the strip run's values win when both are present
-        if res is not None and getattr(res, "omega", None) is not None:
-            omega0 = np.asarray(res.omega, float).reshape(wl.size)
-        if res is not None and getattr(res, "omega_e", None) is not None:
-            omega_e = _arr(res.omega_e, shape, complex_ok=False)
+    omega0 = np.asarray(first.omega, float).reshape(wl.size)
+    omega_e = _arr(first.omega_e, shape, complex_ok=False)
 
     name = hull_name or getattr(hull, "name", None) or "hull"
     prows = _rows_particulars(part)
@@ -377,46 +362,43 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
 
 
 def _gather_formula(c: ReportContent, fr, shape) -> None:
+    """The formula side's series, read from its labelled dataset (FormulaResult.to_xarray)."""
     notes = c.notes
-    coeffs = (("A33", "kg", "heave added mass"), ("A55", "kg·m²", "pitch added mass moment of inertia"),
-              ("A35", "kg·m", "heave-pitch added mass"), ("A53", "kg·m", "pitch-heave added mass"),
-              ("B33", "kg/s", "heave wave damping"), ("B55", "kg·m²/s", "pitch wave damping"),
-              ("B35", "kg·m/s", "heave-pitch damping"), ("B53", "kg·m/s", "pitch-heave damping"))
-    for sym, unit, doc in coeffs:
-        v = getattr(fr, sym, None)
-        if v is None:
-            if sym in ("A33", "A55", "B33", "B55"):
-                notes.append(f"formula {sym}: not in the formula result")
-            continue
-        c.series.append(Series(f"formula.radiation.{sym}", "radiation", "formula", sym, "", unit, f"{doc} (formula)",
-                               _arr(v, shape, complex_ok=False), dof=None))
-    forces = (("E3FK", "fk", 2, "heave Froude-Krylov force"), ("E3S", "", 2, "heave scattering force"),
-              ("E5FK", "fk", 4, "pitch Froude-Krylov moment"), ("E5S", "", 4, "pitch scattering moment"))
-    for sym, method, dof, doc in forces:
-        v = getattr(fr, sym, None)
-        if v is None:
-            notes.append(f"formula {sym}: not in the formula result")
-            continue
+    ds = fr.to_xarray(added_resistance=False)
+    am, dm = ds["added_mass"], ds["damping"]
+    names = {"3": "heave", "5": "pitch"}
+    # A53 = A35 and B53 = B35 on the formula side (docs/formulas.md (M4)): one column each
+    coeffs = (("A33", "heave added mass"), ("A55", "pitch added mass moment of inertia"),
+              ("A35", "heave-pitch added mass"), ("B33", "heave wave damping"), ("B55", "pitch wave damping"),
+              ("B35", "heave-pitch damping"))
+    for sym, doc in coeffs:
+        var = am if sym[0] == "A" else dm
+        i, j = DOF.index(names[sym[1]]), DOF.index(names[sym[2]])
+        v = var.sel(influenced_dof=names[sym[1]], dof=names[sym[2]]).values
+        c.series.append(Series(f"formula.radiation.{sym}", "radiation", "formula", sym, "",
+                               _mat_unit(sym[0], i, j), f"{doc} (formula)", _arr(v, shape, complex_ok=False)))
+    forces = (("E3FK", "froude_krylov", "fk", 2, "heave Froude-Krylov force"),
+              ("E3S", "scattering", "", 2, "heave scattering force"),
+              ("E5FK", "froude_krylov", "fk", 4, "pitch Froude-Krylov moment"),
+              ("E5S", "scattering", "", 4, "pitch scattering moment"))
+    for sym, var, method, dof, doc in forces:
+        v = ds[var].sel(influenced_dof=DOF[dof]).values
         c.series.append(Series(f"formula.exciting.{sym}", "exciting", "formula", sym, method, force_unit(dof),
                                f"{doc} (formula)", _arr(v, shape), dof=dof))
-    for sym, attr, dof, doc in (("X3", "rao_heave", 2, "heave RAO"), ("X5", "rao_pitch", 4, "pitch RAO")):
-        v = getattr(fr, attr, None)
-        if v is None:
-            notes.append(f"formula {attr}: not in the formula result")
-            continue
+    for sym, dof, doc in (("X3", 2, "heave RAO"), ("X5", 4, "pitch RAO")):
+        v = ds["rao"].sel(dof=DOF[dof]).values
         c.series.append(Series(f"formula.motions.{sym}", "motions", "formula", sym, "", motion_unit(dof),
                                f"{doc} (formula)", _arr(v, shape), dof=dof))
-    ar = getattr(fr, "added_resistance", None)
-    if ar is not None:
-        for m in FORMULA_AR_METHODS:
-            v = _call(notes, f"formula added resistance {METHOD_LABEL[m]}", ar, m)
-            if v is not None:
-                c.series.append(Series(f"formula.steady.R_AW.{m}", "steady", "formula", "R_AW", m, "N/m²",
-                                       f"added resistance, {METHOD_LABEL[m]} (empirical)", _arr(v, shape, False)))
-    else:
-        notes.append("formula added resistance: not in the formula result")
-    _add_notes(notes, "formula", getattr(fr, "notes", ()))
-    _add_notes(notes, "formula assumption", getattr(fr, "assumptions", ()))
+    for m in FORMULA_AR_METHODS:
+        v, extra = fr.added_resistance_with_notes(m)
+        what = f"formula added resistance {METHOD_LABEL[m]}"
+        for text in extra:
+            if not any(text in n for n in notes):
+                notes.append(f"{what}: {text}")
+        c.series.append(Series(f"formula.steady.R_AW.{m}", "steady", "formula", "R_AW", m, var_unit("added_resistance"),
+                               f"added resistance, {METHOD_LABEL[m]} (empirical)", _arr(v, shape, False)))
+    _add_notes(notes, "formula", fr.notes)
+    _add_notes(notes, "formula assumption", fr.assumptions)
 
 
 def _add_notes(notes: list, prefix: str, items) -> None:
@@ -426,13 +408,12 @@ def _add_notes(notes: list, prefix: str, items) -> None:
 
 
 def _gather_strip(c: ReportContent, sr, shape) -> None:
+    """The strip side's series, read from its labelled dataset (StripResult.to_xarray); the steady forces'
+    notes and failures come beside them (StripResult.steady)."""
     notes = c.notes
+    ds = sr.to_xarray(steady=True)
     for kind, attr, doc in (("A", "added_mass", "added mass"), ("B", "damping", "damping")):
-        m = getattr(sr, attr, None)
-        if m is None:
-            notes.append(f"strip {attr}: not in the strip result")
-            continue
-        m = np.asarray(m, float)
+        m = ds[attr].values  # (..., influenced_dof, dof)
         mscale = _scale([m])
         order = [(2, 2), (2, 4), (4, 2), (4, 4), (0, 0), (0, 2), (0, 4), (2, 0), (4, 0),
                  (1, 1), (1, 3), (1, 5), (3, 1), (3, 3), (3, 5), (5, 1), (5, 3), (5, 5)]
@@ -442,19 +423,10 @@ def _gather_strip(c: ReportContent, sr, shape) -> None:
                 sym = f"{kind}{j + 1}{k + 1}"
                 c.series.append(Series(f"strip.radiation.{sym}", "radiation", "strip", sym, "", _mat_unit(kind, j, k),
                                        f"{doc} {j + 1}{k + 1} (strip, about G)", v))
-    rest = getattr(sr, "restoring", None)
-    if rest is not None:
-        c.restoring = np.asarray(rest, float).reshape(6, 6)
+    c.restoring = ds["restoring"].values.astype(float).reshape(6, 6)
 
-    fk = getattr(sr, "froude_krylov", None)
-    exc = {}
-    exciting = getattr(sr, "exciting", None)
-    for m in STRIP_EXCITING_METHODS:
-        if exciting is not None:
-            v = _call(notes, f"strip exciting force {METHOD_LABEL[m]}", exciting, m)
-            if v is not None:
-                exc[m] = np.asarray(v, complex)
-    blocks = ([("fk", np.asarray(fk, complex))] if fk is not None else []) + list(exc.items())
+    exc = {m: ds["exciting"].sel(exciting_method=m).values for m in STRIP_EXCITING_METHODS}
+    blocks = [("fk", ds["froude_krylov"].values)] + list(exc.items())
     keep = _keep_dofs([b for _, b in blocks])
     for m, arr in blocks:
         for dof in keep:
@@ -464,13 +436,7 @@ def _gather_strip(c: ReportContent, sr, shape) -> None:
                                    f"{DOF_NAMES[dof]} {what} (strip, about G)", _arr(arr[..., dof], shape), dof=dof))
     _note_dropped(c, keep, "exciting forces")
 
-    rao = getattr(sr, "rao", None)
-    raos = {}
-    for m in STRIP_EXCITING_METHODS:
-        if rao is not None:
-            v = _call(notes, f"strip RAO {METHOD_LABEL[m]}", rao, m)
-            if v is not None:
-                raos[m] = np.asarray(v, complex)
+    raos = {m: ds["rao"].sel(exciting_method=m).values for m in STRIP_EXCITING_METHODS}
     keep = _keep_dofs(list(raos.values()))
     for m, arr in raos.items():
         for dof in keep:
@@ -481,36 +447,33 @@ def _gather_strip(c: ReportContent, sr, shape) -> None:
     _note_dropped(c, keep, "motions")
 
     steady_scale = {}
-    for attr, sym, unit, doc in (("added_resistance", "R_AW", "N/m²", "added resistance"),
-                                 ("sway_force", "Y", "N/m²", "steady sway force"),
-                                 ("yaw_moment", "N", "N·m/m²", "steady yaw moment")):
-        fn = getattr(sr, attr, None)
-        if fn is None:
-            notes.append(f"strip {doc}: not available in this strip result")
-            continue
-        missing = False
+    for attr, sym, doc in (("added_resistance", "R_AW", "added resistance"),
+                           ("sway_force", "Y", "steady sway force"),
+                           ("yaw_moment", "N", "steady yaw moment")):
         for m in STRIP_STEADY_METHODS:
             for motion in STRIP_MOTIONS:
-                if missing:
-                    continue
-                n_before = len(notes)
-                v = _call(notes, f"strip {doc}", fn, m, motion)
-                if v is None:
-                    if len(notes) > n_before and "not available" in notes[-1]:
-                        missing = True  # the whole family is absent: one note is enough
-                        notes[-1] = notes[-1].replace(f"strip {doc}:", f"strip {doc} (all methods):", 1)
-                    continue
-                v = _arr(v, shape, complex_ok=False)
+                v = _arr(ds[attr].sel(exciting_method=m, motion=motion).values, shape, complex_ok=False)
                 if attr != "added_resistance" and not _nonzero(v, steady_scale.get("R_AW")):
                     continue  # zero everywhere (head or following seas on a symmetric hull)
                 if attr == "added_resistance":
                     steady_scale["R_AW"] = max(steady_scale.get("R_AW", 0.0), _scale([v]))
-                c.series.append(Series(f"strip.steady.{sym}.{m}.{motion}", "steady", "strip", sym, m, unit,
+                c.series.append(Series(f"strip.steady.{sym}.{m}.{motion}", "steady", "strip", sym, m, var_unit(attr),
                                        f"{doc}, {METHOD_LABEL[m]}, {motion} body (strip)", v, motion=motion))
 
-    for idx, reason in getattr(sr, "failures", ()) or ():
+    steady = [sr.steady(m, motion) for m in STRIP_STEADY_METHODS for motion in STRIP_MOTIONS]
+    listed = {i for i, _ in sr.failures}
+    failures = list(sr.failures)
+    for st in steady:
+        for i, reason in st.failures:
+            if i not in listed:
+                listed.add(i)
+                failures.append((i, reason))
+    for idx, reason in sorted(failures, key=lambda f: f[0]):
         c.failures.append((_condition_text(c, idx), str(reason)))
-    _add_notes(notes, "strip", getattr(sr, "notes", ()))
+    strip_notes = list(sr.notes)
+    for st in steady:
+        strip_notes += [n for n in st.notes if n not in strip_notes]
+    _add_notes(notes, "strip", strip_notes)
 
 
 def _keep_dofs(blocks) -> list:

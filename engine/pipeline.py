@@ -1,16 +1,26 @@
 """The strip-theory run over speeds × headings × wavelengths: the only loop over conditions.
 
 ``iter_strip`` is a generator: it yields :class:`engine.model.Progress` between batches of the 2D
-solver and returns the :class:`engine.results.StripResult` as ``StopIteration.value``;
-``solve_strip`` wraps it with a ``progress(done, total, stage)`` callback that may cancel.
+solver and returns the :class:`engine.results.StripResult` as ``StopIteration.value``. It runs four
+stages, each a function of the records before it:
+
+1. :func:`prepare` checks the inputs and decides everything before any solve (:class:`StripPlan`);
+2. :func:`solve_sections` runs the 2D solves, yielding Progress (:class:`SectionSolutions`);
+3. :func:`synthesise` builds the 3D coefficients, forces and motions (:class:`Synthesis`);
+4. :func:`assemble` labels them as the StripResult.
 
 All conditions' encounter wavenumbers go to ``engine.bem2d.solve_batch`` together, in chunks sized
-to bound memory; the synthesis (seed 001 §4-§5) is vectorised over each chunk.
+to bound memory; the synthesis (seed 001 §4-§5) is vectorised over all conditions. :func:`drive` runs a
+generator of progress to its end, relaying progress, honouring cancel and collecting warnings; it is
+the one such loop (``solve_strip``, the CLI and the GUI worker use it).
 """
 
 from __future__ import annotations
 
 import math
+import warnings
+from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -20,7 +30,7 @@ from .model import Conditions, Progress, StripOptions
 from .strip import exciting, radiation, restoring, to_g
 from .strip.encounter import encounter_frequency
 from .strip.motions import mass_matrix, roll_damping, solve_motions, system_matrix
-from .strip.sections import end_walls, section_data
+from .strip.sections import EndWalls, SectionData, end_walls, section_data
 
 # DOFs that carry n1 in the Froude-Krylov force: surge, the z·n1 part of pitch, the −y·n1 part of yaw (68)
 _N1_DOF = [0, 4, 5]
@@ -91,14 +101,58 @@ def _check(hull, conditions, options):
         raise InputError(probs)
 
 
-def iter_strip(hull, conditions, options=None, rho=None, g=None):
-    """Run the strip theory as a generator of Progress; returns the StripResult (StopIteration.value).
+# --------------------------------------------------------------------------------------------------
+# stage 1: prepare (everything decided before any solve)
 
-    hull: engine.Hull; conditions: engine.Conditions; options: engine.StripOptions (defaults if None);
-    rho, g: None means the hull's density and the default gravity of engine.constants.
+
+@dataclass(frozen=True, eq=False)
+class StripPlan:
+    """What :func:`prepare` decides before any solve; arrays over conditions are flat (n_c,) in C order."""
+
+    hull: Any  # the hull of the run (re-spaced when StripOptions.section_spacing asks for it)
+    options: StripOptions
+    rho: float  # water density, kg/m³
+    g: float  # gravity, m/s²
+    respaced: bool  # the hull's sections were re-spaced (cosine) for this run
+    particulars: Any  # hull.particulars
+    hydrostatics: Any  # hull.hydrostatics()
+    L: float  # ship length, m
+    panels: Any  # PanelSet of the run
+    sec: SectionData  # section quadrature of the panels
+    walls: EndWalls  # immersed end walls (transom, bulb cut), THEORY.md trap 9
+    include: bool  # end terms of (50), (69) included (an immersed end and end_terms != 'seed')
+    ends: tuple | None  # (station index, outward sign) of the aft walls that carry the transom terms
+    closed: bool  # Froude-Krylov n1 terms from the closed body (docs/strip.md "Ends")
+    shape: tuple[int, int, int]  # (n_speed, n_heading, n_wavelength)
+    froude: np.ndarray  # (n_s,) Froude numbers
+    headings_deg: np.ndarray  # (n_h,) wave headings, deg
+    wavelength_ratios: np.ndarray  # (n_w,) λ/L
+    U: np.ndarray  # (n_c,) ship speed, m/s
+    beta: np.ndarray  # (n_c,) heading, rad
+    k0: np.ndarray  # (n_c,) wavenumber 2π/λ, 1/m
+    omega0: np.ndarray  # (n_c,) wave frequency, rad/s
+    omega: np.ndarray  # (n_c,) signed encounter frequency, rad/s (seed 001 (3))
+    region: np.ndarray  # (n_c,) Note 1's region label
+    failed: np.ndarray  # (n_c,) bool: cannot be solved at all (ω = 0, (N.4))
+    failures: tuple  # ((i_speed, i_heading, i_wavelength), reason) of the failed conditions
+    chunks: tuple  # index arrays into the flat conditions, one 2D batch each (memory-bounded)
+    notes: tuple  # notes of the run that depend only on this plan
+
+    @property
+    def steps(self) -> int:
+        """Progress steps of the run: one per chunk, one for the synthesis."""
+        return len(self.chunks) + 1
+
+
+def prepare(hull, conditions, options=None, rho=None, g=None) -> StripPlan:
+    """Check the inputs and decide everything before any solve: the :class:`StripPlan`.
+
+    The hull (re-spaced when ``options.section_spacing == 'cosine'``), its panels and section quadrature;
+    the immersed end walls and which end terms apply (seed 001 (50), (68), (69); docs/strip.md "Ends");
+    the conditions flattened in C order over (speed, heading, wavelength) with k0 = 2π/λ and the signed
+    encounter frequency ω = ω0 − k0 U cosβ of seed 001 (3); ω = 0 ((N.4)) fails here with its reason.
+    Raises engine.InputError naming every bad field.
     """
-    from .results import StripResult
-
     _check(hull, conditions, options)
     options = StripOptions() if options is None else options
     rho, g = constants.resolve(hull.rho if rho is None else rho, g)
@@ -131,16 +185,90 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     beta = BB.ravel()
     k0 = (2.0 * np.pi / LL).ravel()
     omega0, omega, region = encounter_frequency(k0, U, beta, g)
-    n_cond = omega.size
+    failed = region == "zero"
+    failures = tuple((_index(c, shape), "encounter frequency ω = 0 (U cos β equals the phase speed, seed 001 (N.4))")
+                     for c in np.flatnonzero(failed))
 
-    failures: list[tuple[tuple[int, int, int], str]] = []
-    failed = np.zeros(n_cond, bool)
-    zero = region == "zero"
-    for c in np.flatnonzero(zero):
-        failures.append((_index(c, shape), "encounter frequency ω = 0 (U cos β equals the phase speed, seed 001 (N.4))"))
-    failed |= zero
+    # chunks of the 2D solves, sized to bound memory (one empty chunk when nothing is to be solved)
+    todo = np.flatnonzero(~failed)
+    chunk = max(1, _CHUNK_ELEMENTS // max(1, panels.n_sections * panels.n_panels**2))
+    chunks = tuple(todo[ic * chunk:(ic + 1) * chunk] for ic in range(max(1, math.ceil(todo.size / chunk))))
 
-    N, n_sec = panels.n_panels, panels.n_sections
+    return StripPlan(
+        hull=hull, options=options, rho=rho, g=g, respaced=respaced, particulars=part, hydrostatics=hs, L=L,
+        panels=panels, sec=sec, walls=walls, include=include, ends=ends, closed=closed, shape=shape, froude=Fn,
+        headings_deg=np.asarray(conditions.headings_deg, float),
+        wavelength_ratios=np.asarray(conditions.wavelength_ratios, float), U=U, beta=beta, k0=k0,
+        omega0=omega0, omega=omega, region=region, failed=failed, failures=failures, chunks=chunks,
+        notes=_plan_notes(hull, options, respaced, walls, include, closed))
+
+
+def _plan_notes(hull, options, respaced, walls, include, closed) -> tuple[str, ...]:
+    """The notes a run carries whatever its solves give: the hull's own, re-spacing, ends."""
+    notes = list(getattr(hull, "notes", ()) or ())
+    if respaced:
+        notes.append(f"StripOptions.section_spacing='cosine': the hull's {hull.n_sections} sections were re-spaced "
+                     "(cosine) for this run")
+    if walls.x.size:
+        if include:
+            notes.append("an end station has an immersed section (transom or cut bulb), so the closed-end assumption "
+                         "of seed 001 (50) does not hold: end terms included "
+                         f"(end_terms={options.end_terms!r}): the Froude-Krylov "
+                         "n1 terms of the closed body (sections and end walls; the walls alone are froude_krylov_ends) "
+                         "and the transom terms of (50), (69) at the aft end")
+        else:
+            notes.append("an end station has an immersed section (transom or cut bulb): the closed-end assumption "
+                         "of seed 001 (50) does not hold there; end_terms='seed': the strip sums carry no end terms, "
+                         "and the Froude-Krylov force on the flat end walls is reported separately as froude_krylov_ends")
+    elif closed and options.end_terms == "closed":
+        notes.append("end_terms='closed': the Froude-Krylov n1 terms are those of the closed body, not seed 001's "
+                     "n_x ds dx sums (docs/strip.md, Ends; Fig. 6's surge force moves by 4 % with it)")
+    elif closed:
+        notes.append("the strip sections do not close the body (their n_x ds dx do not integrate to zero): the "
+                     "Froude-Krylov n1 terms are those of the closed body (docs/strip.md, Ends)")
+    return tuple(notes)
+
+
+# --------------------------------------------------------------------------------------------------
+# stage 2: the section solves (the generator part)
+
+
+@dataclass(frozen=True, eq=False)
+class SectionSolutions:
+    """Per-condition results of the 2D section solves (NaN where a condition has none); n_c flat conditions."""
+
+    Q: np.ndarray  # (n_c, n_sec, 4, 4) section coefficients A + B/(iω), seed 001 (61)
+    fk: np.ndarray  # (n_c, 6) Froude-Krylov force about O, (65)-(68) (closed-body n1 terms where plan.closed)
+    scattering: dict  # {method: (n_c, 6)} scattering force about O, (69)-(82)
+    kochin: np.ndarray  # (n_c, n_sec, 4) radiation Kochin functions of the sections
+    kochin7: np.ndarray  # (n_c, n_sec, 2) diffraction Kochin functions
+    kochin7_nsm: np.ndarray  # (n_c, n_sec, 2) NSM diffraction Kochin functions
+    failed: np.ndarray  # (n_c,) bool: no section solution (the plan's failures and the solver's)
+    failures: tuple  # ((i_speed, i_heading, i_wavelength), reason) for every failed condition so far
+
+
+def _conj(a, neg):
+    """Copy of ``a`` (complex) with the entries of the ω < 0 conditions conjugated (encounter.py)."""
+    a = np.array(a, dtype=complex, copy=True)
+    a[neg] = np.conj(a[neg])
+    return a
+
+
+def solve_sections(plan: StripPlan):
+    """The 2D section solves of every condition, chunk by chunk: a generator of Progress.
+
+    Returns (as StopIteration.value) the :class:`SectionSolutions`: per condition the section coefficients
+    Q of seed 001 (61), the Froude-Krylov force (65)-(68) and the scattering forces by EXACT (69)-(71),
+    NSM (72)-(76) and STF (77)-(82), all about O, and the sections' Kochin functions. A condition with
+    ω < 0 (region III) is solved at |ω| for the conjugate incident wave β + π and conjugated (Note 1,
+    encounter.py). A batch the solver rejects is retried one condition at a time, so one bad entry costs
+    only itself.
+    """
+    sec, rho, g, options, ends = plan.sec, plan.rho, plan.g, plan.options, plan.ends
+    omega, omega0, k0, beta, U, shape = plan.omega, plan.omega0, plan.k0, plan.beta, plan.U, plan.shape
+    n_cond, n_sec = omega.size, plan.panels.n_sections
+    failures = list(plan.failures)
+    failed = plan.failed.copy()
     Q = np.full((n_cond, n_sec, 4, 4), np.nan + 0j)
     FK = np.full((n_cond, 6), np.nan + 0j)
     SC = {m: np.full((n_cond, 6), np.nan + 0j) for m in exciting.METHODS}
@@ -148,14 +276,10 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     koch7 = np.full((n_cond, n_sec, 2), np.nan + 0j)
     koch7n = np.full((n_cond, n_sec, 2), np.nan + 0j)
 
-    todo = np.flatnonzero(~failed)
-    chunk = max(1, _CHUNK_ELEMENTS // max(1, n_sec * N * N))
-    n_chunks = max(1, math.ceil(todo.size / chunk))
-    total = n_chunks + 1
+    total = plan.steps
     yield Progress(0, total, "2D sections")
-    solve_batch = _solve_batch() if todo.size else None
-    for ic in range(n_chunks):
-        idx = todo[ic * chunk:(ic + 1) * chunk]
+    solve_batch = _solve_batch() if np.any(~plan.failed) else None
+    for ic, idx in enumerate(plan.chunks):
         if idx.size == 0:
             continue
         neg = omega[idx] < 0
@@ -163,48 +287,84 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
         beta_solve = np.where(neg, beta[idx] + np.pi, beta[idx])
         K = omega[idx] ** 2 / g
         try:
-            sol = solve_batch(panels, K, k0=k0[idx], beta=beta_solve, irregular=options.irregular_frequencies)
+            sol = solve_batch(plan.panels, K, k0=k0[idx], beta=beta_solve, irregular=options.irregular_frequencies)
         except InputError:
             raise
         except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
             # the batch failed as a whole: retry its conditions one by one so one bad entry costs only itself
-            sol = _one_by_one(solve_batch, panels, K, k0[idx], beta_solve, options.irregular_frequencies, exc)
+            sol = _one_by_one(solve_batch, plan.panels, K, k0[idx], beta_solve, options.irregular_frequencies, exc)
 
-        def conj(a):
-            a = np.array(a, dtype=complex, copy=True)
-            a[neg] = np.conj(a[neg])
-            return a
-
-        phi, phi7c, phi7s = conj(sol.phi), conj(sol.phi7c), conj(sol.phi7s)
+        phi, phi7c, phi7s = _conj(sol.phi, neg), _conj(sol.phi7c, neg), _conj(sol.phi7s, neg)
         om, om0, kk, bb, uu = omega[idx], omega0[idx], k0[idx], beta[idx], U[idx]
         Qc = radiation.section_coefficients(phi, sec, rho)
         Q[idx] = Qc
         wave = exciting._wave_panel_integrals(sec, kk, bb)
         FK[idx] = exciting.froude_krylov(sec, kk, bb, rho, g, wave=wave)
-        if closed:  # n1 parts from the closed body (sections + end walls), Gauss's theorem
+        if plan.closed:  # n1 parts from the closed body (sections + end walls), Gauss's theorem
             FK[np.ix_(idx, _N1_DOF)] += (exciting.froude_krylov_n1_closed(sec, kk, bb, rho, g)
                                          - exciting.froude_krylov_n1_sections(sec, kk, bb, rho, g, wave=wave))
         SC["exact"][idx] = exciting.scattering_exact(sec, phi7c, phi7s, kk, bb, om, om0, uu, rho, g, ends=ends)
         SC["nsm"][idx] = exciting.scattering_nsm(sec, -Qc / rho, kk, bb, om, om0, uu, rho, g, ends=ends)
         SC["stf"][idx] = exciting.scattering_stf(sec, phi, kk, bb, om, om0, uu, rho, g, wave=wave, ends=ends)
-        koch[idx] = conj(sol.kochin)
-        koch7[idx] = conj(sol.kochin7)
-        koch7n[idx] = conj(sol.kochin7_nsm)
+        koch[idx] = _conj(sol.kochin, neg)
+        koch7[idx] = _conj(sol.kochin7, neg)
+        koch7n[idx] = _conj(sol.kochin7_nsm, neg)
         bad = np.asarray(getattr(sol, "failed", np.zeros(idx.size, bool)), bool)
         reason = getattr(sol, "reason", "2D solver reported no solution at this encounter frequency")
         for c in idx[bad]:
             failures.append((_index(c, shape), reason))
         failed[idx[bad]] = True
         yield Progress(ic + 1, total, "2D sections")
+    return SectionSolutions(Q=Q, fk=FK, scattering=SC, kochin=koch, kochin7=koch7, kochin7_nsm=koch7n,
+                            failed=failed, failures=tuple(failures))
 
+
+# --------------------------------------------------------------------------------------------------
+# stage 3: synthesis
+
+
+@dataclass(frozen=True, eq=False)
+class Synthesis:
+    """3D coefficients, forces and motions over the flat conditions (n_c); NaN at every failed condition."""
+
+    added_mass_o: np.ndarray  # (n_c, 6, 6) about O
+    damping_o: np.ndarray  # (n_c, 6, 6) about O
+    added_mass: np.ndarray  # (n_c, 6, 6) about G
+    damping: np.ndarray  # (n_c, 6, 6) about G (with the optional viscous roll damping)
+    transfer: np.ndarray  # (6, 6) R of engine.strip.to_g: F^G = R F, X = Rᵀ X^G
+    restoring: np.ndarray  # (6, 6) about G, seed 001 (103)
+    mass: float  # ρ∇, kg
+    mass_matrix: np.ndarray  # (6, 6) about G, seed 001 (112)
+    system: np.ndarray  # (n_c, 6, 6) −ω²(M + a) + iω b + C of (111) (not NaN-masked)
+    fk_o: np.ndarray  # (n_c, 6) Froude-Krylov force about O
+    fk_ends_o: np.ndarray  # (n_c, 6) Froude-Krylov force on the immersed end walls alone, about O
+    exciting_o: dict  # {method: (n_c, 6)} exciting force about O, (64)
+    exciting_g: dict  # {method: (n_c, 6)} about G, (99)
+    rao_g: dict  # {method: (n_c, 6)} motions about G, (111)-(115)
+    rao_o: dict  # {method: (n_c, 6)} displacements of O, (90)
+    failed: np.ndarray  # (n_c,) bool: every failed condition
+    failures: tuple  # ((i_speed, i_heading, i_wavelength), reason) of every failed condition, in index order
+
+
+def synthesise(plan: StripPlan, sections: SectionSolutions) -> Synthesis:
+    """The strip synthesis over all conditions: the :class:`Synthesis` (seed 001 §4-§5).
+
+    Radiation coefficients about O by seed 001 (57)-(63) (plus the end terms of (50) where the plan includes
+    them), moved to G by (107)-(109); restoring about G by (84), (103); the mass matrix (112); exciting
+    forces E = FK + SC (64) moved to G by (99); the motion equations (111)-(115) solved about G and the
+    displacements of O by (90). A condition whose motions or coefficients are not finite becomes a
+    failure ("motion equations singular or not finite"); every failed condition is NaN throughout.
+    """
+    sec, rho, g, options, part, hs = plan.sec, plan.rho, plan.g, plan.options, plan.particulars, plan.hydrostatics
+    omega, U, shape = plan.omega, plan.U, plan.shape
+    FK, SC = sections.fk.copy(), sections.scattering
     # FK on the immersed end walls alone (transom, bulb cut), reported on its own; with end terms
-    # included it is already part of FK through the closed-body n1 terms above
-    FK_ends = exciting.froude_krylov_end_walls(walls, k0, beta, rho, g)
+    # included it is already part of FK through the closed-body n1 terms of the section stage
+    FK_ends = exciting.froude_krylov_end_walls(plan.walls, plan.k0, plan.beta, rho, g)
 
-    # synthesis over all conditions (seed 001 (57)-(63), (99)-(115))
-    H = radiation.radiation_3d(np.nan_to_num(Q), sec, omega, U)
-    if include:  # end terms of the integration by parts (50) at the immersed ends
-        H = H + radiation.end_terms(np.nan_to_num(Q), sec, omega, U, *ends)
+    H = radiation.radiation_3d(np.nan_to_num(sections.Q), sec, omega, U)
+    if plan.include:  # end terms of the integration by parts (50) at the immersed ends
+        H = H + radiation.end_terms(np.nan_to_num(sections.Q), sec, omega, U, *plan.ends)
     a_o, b_o = radiation.split(H, omega)
     lx, lz = float(part.LCG), float(part.OG)
     R = to_g.transfer_matrix(lx, lz)
@@ -227,7 +387,9 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     X_o = {m: to_g.motions_to_o(X_g[m], R) for m in exciting.METHODS}
 
     # anything still not finite is a failure with a reason
+    failed = sections.failed.copy()
     singular = ~failed & ~(np.all(np.isfinite(X_g["exact"]), axis=-1) & np.all(np.isfinite(a_g), axis=(-2, -1)))
+    failures = list(sections.failures)
     failures += [(_index(c, shape), "motion equations singular or not finite") for c in np.flatnonzero(singular)]
     failed |= singular
     for arr in (a_o, b_o, a_g, b_g):
@@ -238,40 +400,89 @@ def iter_strip(hull, conditions, options=None, rho=None, g=None):
     FK[failed] = np.nan
     FK_ends[failed] = np.nan
     failures.sort(key=lambda f: f[0])
+    return Synthesis(added_mass_o=a_o, damping_o=b_o, added_mass=a_g, damping=b_g, transfer=R, restoring=C_g,
+                     mass=mass, mass_matrix=M, system=A, fk_o=FK, fk_ends_o=FK_ends, exciting_o=E_o,
+                     exciting_g=E_g, rao_g=X_g, rao_o=X_o, failed=failed, failures=tuple(failures))
 
-    notes = list(getattr(hull, "notes", ()) or ())
-    if respaced:
-        notes.append(f"StripOptions.section_spacing='cosine': the hull's {hull.n_sections} sections were re-spaced "
-                     "(cosine) for this run")
-    if walls.x.size:
-        if include:
-            notes.append("an end station has an immersed section (transom or cut bulb), so the closed-end assumption "
-                         "of seed 001 (50) does not hold: end terms included "
-                         f"(end_terms={options.end_terms!r}): the Froude-Krylov "
-                         "n1 terms of the closed body (sections and end walls; the walls alone are froude_krylov_ends) "
-                         "and the transom terms of (50), (69) at the aft end")
-        else:
-            notes.append("an end station has an immersed section (transom or cut bulb): the closed-end assumption "
-                         "of seed 001 (50) does not hold there; end_terms='seed': the strip sums carry no end terms, "
-                         "and the Froude-Krylov force on the flat end walls is reported separately as froude_krylov_ends")
-    elif closed and options.end_terms == "closed":
-        notes.append("end_terms='closed': the Froude-Krylov n1 terms are those of the closed body, not seed 001's "
-                     "n_x ds dx sums (docs/strip.md, Ends; Fig. 6's surge force moves by 4 % with it)")
-    elif closed:
-        notes.append("the strip sections do not close the body (their n_x ds dx do not integrate to zero): the "
-                     "Froude-Krylov n1 terms are those of the closed body (docs/strip.md, Ends)")
-    result = StripResult(
-        shape=shape, froude=Fn, headings_deg=np.asarray(conditions.headings_deg, float),
-        wavelength_ratios=np.asarray(conditions.wavelength_ratios, float), rho=rho, g=g, L=L,
-        B=float(part.B), omega0=omega0, omega=omega, region=region, U=U, beta=beta, k0=k0,
-        fk_o=FK, fk_ends_o=FK_ends, exciting_o=E_o, exciting_g=E_g, rao_g=X_g, rao_o=X_o,
-        added_mass=a_g, damping=b_g, added_mass_o=a_o, damping_o=b_o, restoring=C_g,
-        transfer=R, mass=mass, volume=float(hs.volume), waterplane_area=float(hs.waterplane_area),
-        x=sec.x, kochin=koch, kochin7=koch7, kochin7_nsm=koch7n, failed=failed, failures=failures,
-        notes=notes, particulars=part, options=options,
+
+# --------------------------------------------------------------------------------------------------
+# stage 4: assemble
+
+
+def assemble(plan: StripPlan, sections: SectionSolutions, synthesis: Synthesis):
+    """The labelled :class:`engine.results.StripResult` of a run from its three stages (no computation)."""
+    from .results import StripResult
+
+    part, hs, syn = plan.particulars, plan.hydrostatics, synthesis
+    return StripResult(
+        shape=plan.shape, froude=plan.froude, headings_deg=plan.headings_deg,
+        wavelength_ratios=plan.wavelength_ratios, rho=plan.rho, g=plan.g, L=plan.L,
+        B=float(part.B), omega0=plan.omega0, omega=plan.omega, region=plan.region, U=plan.U, beta=plan.beta,
+        k0=plan.k0, fk_o=syn.fk_o, fk_ends_o=syn.fk_ends_o, exciting_o=syn.exciting_o, exciting_g=syn.exciting_g,
+        rao_g=syn.rao_g, rao_o=syn.rao_o, added_mass=syn.added_mass, damping=syn.damping,
+        added_mass_o=syn.added_mass_o, damping_o=syn.damping_o, restoring=syn.restoring,
+        transfer=syn.transfer, mass=syn.mass, volume=float(hs.volume), waterplane_area=float(hs.waterplane_area),
+        x=plan.sec.x, kochin=sections.kochin, kochin7=sections.kochin7, kochin7_nsm=sections.kochin7_nsm,
+        failed=syn.failed, failures=list(syn.failures), notes=list(plan.notes), particulars=part,
+        options=plan.options,
     )
-    yield Progress(total, total, "done")
+
+
+# --------------------------------------------------------------------------------------------------
+# the run
+
+
+def iter_strip(hull, conditions, options=None, rho=None, g=None):
+    """Run the strip theory as a generator of Progress; returns the StripResult (StopIteration.value).
+
+    hull: engine.Hull; conditions: engine.Conditions; options: engine.StripOptions (defaults if None);
+    rho, g: None means the hull's density and the default gravity of engine.constants.
+    The stages: :func:`prepare` -> :func:`solve_sections` (the yields) -> :func:`synthesise` -> :func:`assemble`.
+    """
+    plan = prepare(hull, conditions, options, rho, g)
+    sections = yield from solve_sections(plan)
+    synthesis = synthesise(plan, sections)
+    result = assemble(plan, sections, synthesis)
+    yield Progress(plan.steps, plan.steps, "done")
     return result
+
+
+def drive(gen, progress=None, cancelled=None, *, record_warnings=False, what="run"):
+    """Run a generator of progress to its end: returns ``(value, warnings)``.
+
+    gen: a generator that yields progress (e.g. :class:`engine.model.Progress`) and returns its value
+    (``StopIteration.value``), such as :func:`iter_strip`.
+    progress: ``progress(p)`` is called with each yield; returning ``False`` (exactly) cancels.
+    cancelled: ``cancelled()`` is asked before each step; true cancels (e.g. ``threading.Event.is_set``).
+    record_warnings: collect the warnings raised while the generator runs and return them (a list of
+    ``warnings.WarningMessage``); otherwise they propagate as usual and the list is empty. Recording uses
+    ``warnings.catch_warnings``, which changes process-wide state: leave it off in a worker thread.
+    what: the run's name in the message of engine.Cancelled.
+
+    A cancelled run raises engine.Cancelled. The generator is closed whatever ends the run.
+    """
+    try:
+        if not record_warnings:
+            return _step_through(gen, progress, cancelled, what), []
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            value = _step_through(gen, progress, cancelled, what)
+        return value, list(caught)
+    finally:
+        gen.close()
+
+
+def _step_through(gen, progress, cancelled, what):
+    """The loop of :func:`drive`: next() until StopIteration, relaying each yield and checking cancel."""
+    while True:
+        if cancelled is not None and cancelled():
+            raise Cancelled(f"{what} cancelled")
+        try:
+            p = next(gen)
+        except StopIteration as stop:
+            return stop.value
+        if progress is not None and progress(p) is False:
+            raise Cancelled(f"{what} cancelled by the progress callback")
 
 
 def solve_strip(hull, conditions, options=None, progress=None, rho=None, g=None):
@@ -280,12 +491,5 @@ def solve_strip(hull, conditions, options=None, progress=None, rho=None, g=None)
     progress(done, total, stage) is called between batches; returning False cancels the run and
     raises engine.Cancelled.
     """
-    gen = iter_strip(hull, conditions, options, rho=rho, g=g)
-    while True:
-        try:
-            p = next(gen)
-        except StopIteration as stop:
-            return stop.value
-        if progress is not None and progress(p.done, p.total, p.stage) is False:
-            gen.close()
-            raise Cancelled("strip run cancelled by the progress callback")
+    relay = None if progress is None else (lambda p: progress(p.done, p.total, p.stage))
+    return drive(iter_strip(hull, conditions, options, rho=rho, g=g), relay, what="strip run")[0]

@@ -307,22 +307,14 @@ def _run(args, argv) -> int:
     show = args.progress if args.progress is not None else (sys.stderr.isatty() and not args.quiet)
     line = _ProgressLine(bool(show) and args.method != "formulas", sys.stderr.isatty())
     if args.method in ("strip", "both"):
-        gen = engine.iter_strip(hull, cond, opts)
+        from seasheet.engine.pipeline import drive
+
         try:
-            with warnings.catch_warnings(record=True) as caught:
-                warnings.simplefilter("always")
-                while True:
-                    try:
-                        p = next(gen)
-                    except StopIteration as stop:
-                        strip = stop.value
-                        break
-                    line(p.done, p.total, p.stage)
+            strip, caught = drive(engine.iter_strip(hull, cond, opts), lambda p: line(p.done, p.total, p.stage),
+                                  record_warnings=True)
         except BaseException:
             line.finish()
             raise
-        finally:
-            gen.close()
         for w in caught:
             text = str(w.message).strip().splitlines()[0]
             if not any(text in n for n in notes):

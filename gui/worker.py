@@ -16,6 +16,7 @@ import threading
 import time
 
 from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
+from seasheet.engine.pipeline import drive
 
 from seasheet import engine
 
@@ -54,23 +55,18 @@ class StripWorker(QObject):
                 if self._cancel.is_set():
                     self.cancelled.emit()
                     return
-                gen = job()
-                while True:
-                    if self._cancel.is_set():
-                        gen.close()
-                        self.cancelled.emit()
-                        return
-                    try:
-                        p = next(gen)
-                    except StopIteration as stop:
-                        result = stop.value
-                        break
+
+                def relay(p):
+                    nonlocal last
                     now = time.perf_counter()
                     if now - last >= self._min_interval:
                         last = now
                         done, total, stage = (tuple(p) + (0, 0, ""))[:3]
                         frac = (k + (done / total if total else 0.0)) / n
                         self.progress.emit(frac, f"{stage} {done}/{total}" + (f" (part {k + 1}/{n})" if n > 1 else ""))
+
+                # the engine's one driver loop: cancel between yields raises engine.Cancelled (handled below)
+                result, _ = drive(job(), relay, self._cancel.is_set)
                 results.append(result)
                 self.progress.emit((k + 1) / n, f"part {k + 1}/{n} done")
                 self.partial.emit(k, result)

@@ -1,4 +1,5 @@
-"""The four stages of the strip run (engine/pipeline.py): prepare -> solve_sections -> synthesise -> assemble.
+"""The four stages of the strip run (engine/pipeline.py): prepare -> solve_sections -> synthesise -> assemble,
+and drive, the one loop that runs a generator of progress.
 
 Each stage is checked against its definition: the flattened conditions against seed 001 (3) and the
 C order of Conditions.shape, the section solutions against a direct call of the 2D solver, the motions
@@ -6,7 +7,10 @@ against the motion equations (111) they solve, and the composition against ``ite
 """
 
 import dataclasses
+import inspect
 import math
+import threading
+import warnings
 
 import numpy as np
 import pytest
@@ -186,3 +190,83 @@ def test_the_stages_compose_to_iter_strip(small_hull):
         np.testing.assert_array_equal(getattr(res, name), getattr(ref, name))
     np.testing.assert_array_equal(res.kochin_inputs.kochin_rad, ref.kochin_inputs.kochin_rad)
     assert res.failures == ref.failures and res.notes == ref.notes == list(plan.notes)
+
+
+# --------------------------------------------------------------------------------------------------
+# drive: the one loop that runs a generator of progress (solve_strip, the CLI and the GUI worker use it)
+
+
+def _toy(log, n=3, warn=False, fail=False):
+    """A generator of n Progress steps returning "value"; records whether it was closed early."""
+    try:
+        for i in range(n):
+            if warn:
+                warnings.warn(f"step {i}", engine.RangeWarning, stacklevel=1)
+            if fail and i == 1:
+                raise FloatingPointError("boom")
+            log.append(i)
+            yield engine.Progress(i, n, "toy")
+        return "value"
+    except GeneratorExit:
+        log.append("closed")
+        raise
+
+
+def test_drive_relays_progress_and_returns_the_value():
+    log, seen = [], []
+    value, caught = pipeline.drive(_toy(log), seen.append)
+    assert value == "value" and caught == []
+    assert seen == [engine.Progress(i, 3, "toy") for i in range(3)] and log == [0, 1, 2]
+
+
+def test_drive_cancels_by_the_progress_callback_and_closes_the_generator():
+    log = []
+    gen = _toy(log)
+    with pytest.raises(engine.Cancelled, match="strip run cancelled by the progress callback"):
+        pipeline.drive(gen, lambda p: p.done < 1 or False, what="strip run")  # False at the second yield
+    assert log == [0, 1, "closed"] and inspect.getgeneratorstate(gen) == inspect.GEN_CLOSED
+
+
+def test_drive_cancels_by_the_flag_between_yields():
+    log = []
+    stop = threading.Event()
+    gen = _toy(log)
+    with pytest.raises(engine.Cancelled):
+        pipeline.drive(gen, lambda p: stop.set() if p.done == 0 else None, stop.is_set)
+    assert log == [0, "closed"] and inspect.getgeneratorstate(gen) == inspect.GEN_CLOSED
+    # a flag already set: the generator never runs a step
+    log2 = []
+    with pytest.raises(engine.Cancelled):
+        pipeline.drive(_toy(log2), None, lambda: True)
+    assert log2 == []
+
+
+def test_drive_collects_warnings_only_when_asked():
+    value, caught = pipeline.drive(_toy([], warn=True), record_warnings=True)
+    assert value == "value" and [str(w.message) for w in caught] == ["step 0", "step 1", "step 2"]
+    assert all(issubclass(w.category, engine.RangeWarning) for w in caught)
+    with pytest.warns(engine.RangeWarning):  # not recording: they reach the caller as usual
+        assert pipeline.drive(_toy([], warn=True)) == ("value", [])
+
+
+def test_drive_closes_the_generator_on_an_error():
+    log = []
+    gen = _toy(log, fail=True)
+    with pytest.raises(FloatingPointError):
+        pipeline.drive(gen, lambda p: None)
+    assert inspect.getgeneratorstate(gen) == inspect.GEN_CLOSED and log == [0]
+    # an error in the progress callback closes the generator too
+    log2 = []
+    gen2 = _toy(log2)
+    with pytest.raises(KeyError):
+        pipeline.drive(gen2, lambda p: {}["x"])
+    assert log2 == [0, "closed"]
+
+
+def test_solve_strip_is_drive_over_iter_strip(small_hull):
+    cond = engine.Conditions(froude=[0.1], headings_deg=[180.0], wavelength_ratios=[1.0])
+    calls = []
+    res = engine.solve_strip(small_hull, cond, OPTS, progress=lambda *a: calls.append(a))
+    seen, ref = _drain(engine.iter_strip(small_hull, cond, OPTS))
+    assert calls == [tuple(p) for p in seen]  # progress(done, total, stage), every yield
+    np.testing.assert_array_equal(res.rao(), ref.rao())

@@ -11,6 +11,7 @@ Capytaine's included.
 from __future__ import annotations
 
 import json
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,33 +42,76 @@ def condition_coords(froude, headings_deg, wavelength_ratios, omega, omega_e) ->
     return out
 
 
-def build(arrays: dict, coords: dict, *, dofs: dict | None = None, methods=None, motions=None,
-          resistance_methods=None, attributes: dict | None = None):
-    """A labelled dataset: ``arrays`` {variable name: array} shaped as :data:`engine.variables.VARIABLES`
-    says, on ``coords`` (from :func:`condition_coords`); ``dofs`` {dimension: DOF names} where a result
-    carries only some DOFs (the formula side: heave and pitch); ``methods``, ``motions``, ``resistance_methods``
-    the coordinates of those dimensions."""
-    xr = _xr()
+@dataclass(frozen=True, eq=False)
+class Labelled:
+    """A result's labelled arrays without xarray: what ``to_xarray()`` turns into a Dataset, and what a
+    caller that needs speed (the GUI's plots) reads directly.
+
+    ``arrays`` {variable: (dims, values)}; ``index`` {dimension: labels} of the labelled dimensions
+    (DOFs, methods, motions, and the condition values); ``coords`` {name: (dims, values, attrs)} of
+    every coordinate; ``attrs`` the dataset's attributes.
+    """
+
+    arrays: dict
+    index: dict
+    coords: dict
+    attrs: dict
+
+    def sel(self, name: str, **labels) -> np.ndarray:
+        """The values of variable ``name`` at the given dimension labels (e.g. ``influenced_dof="heave"``),
+        as ``Dataset[name].sel(**labels).values`` would give them."""
+        dims, values = self.arrays[name]
+        key = []
+        for d in dims:
+            if d in labels:
+                key.append(list(self.index[d]).index(labels[d]))
+            else:
+                key.append(slice(None))
+        unknown = set(labels) - set(dims)
+        if unknown:
+            raise KeyError(f"{name} has no dimension {sorted(unknown)}; its dimensions are {dims}")
+        return np.asarray(values)[tuple(key)]
+
+    def to_xarray(self):
+        """The xarray.Dataset, every variable with ``long_name`` and ``units`` (engine.variables)."""
+        xr = _xr()
+        data = {n: (dims, np.asarray(v), attrs(n)) for n, (dims, v) in self.arrays.items()}
+        ds = xr.Dataset(data, coords=dict(self.coords))
+        ds.attrs.update(self.attrs)
+        return ds
+
+
+def label(arrays: dict, coords: dict, *, dofs: dict | None = None, methods=None, motions=None,
+          resistance_methods=None, attributes: dict | None = None) -> Labelled:
+    """The :class:`Labelled` arrays of a result: ``arrays`` {variable name: array} shaped as
+    :data:`engine.variables.VARIABLES` says, on ``coords`` (from :func:`condition_coords`); ``dofs``
+    {dimension: DOF names} where a result carries only some DOFs (the formula side: heave and pitch);
+    ``methods``, ``motions``, ``resistance_methods`` the labels of those dimensions. A value given as
+    (dims, array) overrides the table's dimensions (a result with one method has no method dimension)."""
     coords = dict(coords)
     dofs = dofs or {}
+    index = {d: tuple(coords[d][1]) for d in CONDITION_DIMS}
     for dim in ("influenced_dof", "dof"):
-        coords[dim] = (dim, list(dofs.get(dim, DOF)))
-    if methods is not None:
-        coords["exciting_method"] = ("exciting_method", list(methods))
-    if resistance_methods is not None:
-        coords["resistance_method"] = ("resistance_method", list(resistance_methods))
-    if motions is not None:
-        coords["motion"] = ("motion", list(motions))
-    data = {}
+        index[dim] = tuple(dofs.get(dim, DOF))
+    for dim, labels in (("exciting_method", methods), ("motion", motions), ("resistance_method", resistance_methods)):
+        if labels is not None:
+            index[dim] = tuple(labels)
+    for dim in ("influenced_dof", "dof", "exciting_method", "motion", "resistance_method"):
+        if dim in index:
+            coords[dim] = (dim, list(index[dim]))
+    out = {}
     for name, value in arrays.items():
         v = VARIABLES[name]
         dims = (CONDITION_DIMS if v.conditions else ()) + tuple(v.dims)
-        if isinstance(value, tuple):  # (dims, values): a result with fewer dimensions (one method only)
+        if isinstance(value, tuple):
             dims, value = value
-        data[name] = (dims, np.asarray(value), attrs(name))
-    ds = xr.Dataset(data, coords=coords)
-    ds.attrs.update({"convention": CONVENTION, **(attributes or {})})
-    return ds
+        out[name] = (tuple(dims), value)
+    return Labelled(out, index, coords, {"convention": CONVENTION, **(attributes or {})})
+
+
+def build(arrays: dict, coords: dict, **kw):
+    """The labelled xarray.Dataset of a result: :func:`label` (same arguments), then ``to_xarray()``."""
+    return label(arrays, coords, **kw).to_xarray()
 
 
 def split_complex(ds):

@@ -378,7 +378,8 @@ class StripResult:
         return _unit(name, dof, dof)
 
     def to_xarray(self, steady: bool = True, options=None):
-        """The labelled dataset (xarray.Dataset) of this result, in Capytaine's manner.
+        """The labelled dataset (xarray.Dataset) of this result, in Capytaine's manner: :meth:`labelled`
+        as a Dataset.
 
         Coordinates ``froude``, ``heading_deg``, ``wavelength_ratio`` (with ``omega``, ``omega_e``),
         ``influenced_dof``, ``dof``, ``exciting_method`` ('exact', 'nsm', 'stf'), ``motion`` ('free', 'fixed');
@@ -386,7 +387,12 @@ class StripResult:
         complex. ``steady=True`` adds the steady forces of every (method, motion) (NaN for 'stf', which
         has none of its own), computed with ``options`` (engine.FarFieldOptions).
         """
-        from .dataset import build, condition_coords
+        return self.labelled(steady, options).to_xarray()
+
+    def labelled(self, steady: bool = True, options=None):
+        """The labelled arrays of :meth:`to_xarray` without building a Dataset (engine.dataset.Labelled:
+        ``.sel(name, **labels)``), for callers that read often and fast."""
+        from .dataset import condition_coords, label
 
         gr, a = self._grid, self._a
         arrays = {n: a[n] for n in ("added_mass", "damping", "added_mass_o", "damping_o", "froude_krylov",
@@ -414,7 +420,7 @@ class StripResult:
                       "waterplane_area": self.waterplane_area, "notes": notes, "failures": failures}
         if self.options is not None:
             attributes["options"] = repr(self.options)
-        return build(arrays, coords, methods=METHODS, motions=MOTIONS if steady else None, attributes=attributes)
+        return label(arrays, coords, methods=METHODS, motions=MOTIONS if steady else None, attributes=attributes)
 
     def to_netcdf(self, path, steady: bool = True) -> None:
         """Write :meth:`to_xarray` to a NetCDF file (complex values split as Capytaine does), atomically."""

@@ -16,12 +16,14 @@ Normalisations at the "seed non-dimensional" switch:
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
+from seasheet.engine import variables
+from seasheet.engine.variables import nondim_factor
 
-DOF = ("surge", "sway", "heave", "roll", "pitch", "yaw")
+DOF = variables.DOF
 CHECK_POINTS = (0.5, 0.7, 1.0, 1.5)  # seed 000 Figs. 2.5, 3.4, 4.1, 4.2
 
 
@@ -66,33 +68,35 @@ X_LABELS = {"lambda": ("λ/L", ""), "omega": ("ω0 (wave)", "rad/s"), "omega_e":
 
 # ---------------------------------------------------------------- normalisations
 
+# plot quantity -> key of engine.variables.nondim_factor (the one table of the seed forms)
+_ND_KEY = {"A33": "KA33", "A55": "KA55", "A35": "KA35", "B33": "KB33", "B55": "KB55", "B35": "KB35",
+           "F": "F", "M": "M", "T": "T", "R": "R", "D": "R'", "N": "N'"}
+# plot quantity -> the seed symbol whose unit and non-dimensional form it shows (engine.variables.SYMBOLS)
+_SYMBOL = {"A33": "A33", "A55": "A55", "A35": "A35", "B33": "B33", "B55": "B55", "B35": "B35",
+           "F": "E3", "M": "E5", "T": "X3", "R": "X5", "D": "R_AW"}
+
+
 def _nd_factor(quantity: str, ctx: Context, wavelength_ratios) -> np.ndarray | float:
     """Multiply the SI value by this to get the seed's non-dimensional form."""
-    rho, g, L, B = ctx.rho, ctx.g, ctx.L, ctx.B
-    w0, we = omegas(ctx, wavelength_ratios)
-    K = we ** 2 / g
-    k0 = wave_numbers(ctx, wavelength_ratios)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return {
-            "A33": K / (rho * B * L),
-            "A55": K / (rho * B * L ** 3),
-            "A35": K / (rho * B * L ** 2),         # coupling: by analogy (seed 000 gives no form)
-            "B35": K / (rho * B * L ** 2 * we),
-            "B33": K / (rho * B * L * we),
-            "B55": K / (rho * B * L ** 3 * we),
-            "F": 1.0 / (rho * g * B * L),          # forces per ζ_a
-            "M": 1.0 / (rho * g * B * L ** 2),     # moments per ζ_a
-            "T": 1.0,                              # translations per ζ_a
-            "R": 1.0 / k0,                         # rotations per k0 ζ_a
-            "D": L / (rho * g * B ** 2),           # steady force per ζ_a²
-            "N": 1.0 / (rho * g * L * B),          # steady moment per ζ_a²
-        }[quantity]
+    _w0, we = omegas(ctx, wavelength_ratios)
+    return nondim_factor(_ND_KEY[quantity], L=ctx.L, B=ctx.B, rho=ctx.rho, g=ctx.g,
+                         k0=wave_numbers(ctx, wavelength_ratios), omega_e=we)
 
 
-UNITS = {"A33": ("kg", "K·A33/ρBL"), "A55": ("kg·m²", "K·A55/ρBL³"), "A35": ("kg·m", "K·A/ρBL²"),
-         "B35": ("kg·m/s", "K·B/ρBL²ω"), "B33": ("kg/s", "K·B33/ρBLω"),
-         "B55": ("kg·m²/s", "K·B55/ρBL³ω"), "F": ("N/m", "/ρgζBL"), "M": ("N·m/m", "/ρgζBL²"),
-         "T": ("m/m", "/ζ"), "R": ("rad/m", "/k0ζ"), "D": ("N/m²", "/ρgζ²B²/L"), "N": ("N·m/m²", "/ρgζ²LB")}
+def _units() -> dict:
+    """{plot quantity: (SI unit, non-dimensional label)} from engine.variables (units and seed forms)."""
+    out = {}
+    for q, name in _SYMBOL.items():
+        sym = variables.SYMBOLS[name]
+        si = variables.unit(sym.variable, sym.sel.get("influenced_dof"), sym.sel.get("dof"))
+        label = sym.nondim_label if q.startswith(("A", "B")) else "/" + sym.nondim_label.split("/", 1)[1]
+        out[q] = (si, label)
+    out["N"] = (variables.unit("yaw_moment"), "/(ρgζ_a²LB)")  # seed 001 (243)
+    return out
+
+
+UNITS = _units()
+"""{plot quantity: (SI unit, non-dimensional label)}, read from engine.variables."""
 
 
 def normalise(values, quantity: str, ctx: Context, wavelength_ratios, nondim: bool):
@@ -117,56 +121,34 @@ def complex_part(values, mode: str) -> np.ndarray:
 
 # ---------------------------------------------------------------- series
 
-def _flat(value, n: int | None = None) -> np.ndarray:
-    a = np.asarray(value)
-    if n is not None and a.size == n:
-        return a.reshape(-1)
-    return a[0, 0] if a.ndim >= 3 else a.reshape(-1)
+_DATASETS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _s(attr):
-    return lambda r, i, j: np.asarray(getattr(r, attr))[i, j]
-
-
-def _mat(attr, a, b):
-    return lambda r, i, j: np.asarray(getattr(r, attr))[i, j, :, a, b]
-
-
-def _exc(method, k):
-    return lambda r, i, j: np.asarray(r.exciting(method))[i, j, :, k]
-
-
-def _scat(method, k):
-    return lambda r, i, j: np.asarray(r.exciting(method))[i, j, :, k] - np.asarray(r.froude_krylov)[i, j, :, k]
-
-
-def _fk(k):
-    return lambda r, i, j: np.asarray(r.froude_krylov)[i, j, :, k]
-
-
-def _rao(method, k):
-    return lambda r, i, j: np.asarray(r.rao(method))[i, j, :, k]
-
-
-def _steady(name, method, motion):
-    return lambda r, i, j: np.asarray(getattr(r, name)(method=method, motion=motion))[i, j]
-
-
-def _f(attr):
-    return lambda f: np.asarray(getattr(f, attr))
-
-
-def _f_ar(method):
-    return lambda f: np.asarray(f.added_resistance(method))
+def dataset_of(result):
+    """The labelled arrays of a result (``result.labelled()``, what its ``to_xarray()`` holds, without
+    building an xarray Dataset), made once per result object: results are immutable, so the plots read
+    one set however often they redraw."""
+    try:
+        return _DATASETS[result]
+    except KeyError:
+        ds = _DATASETS[result] = result.labelled()
+        return ds
 
 
 @dataclass(frozen=True)
 class Series:
+    """One curve: ``variable`` of the result's labelled dataset at the selection ``sel`` (engine.variables)."""
+
     label: str
     side: str  # "formula" or "strip"
-    get: Callable
+    variable: str
+    sel: tuple = ()  # ((dimension, label), ...)
     style: str = "solid"  # "solid" | "dash" | "dot" | "dashdot"
     color: int = 0
+
+    def values(self, ds) -> np.ndarray:
+        """(n_speed, n_heading, n_wavelength) of this curve in a result's labelled arrays."""
+        return ds.sel(self.variable, **dict(self.sel))
 
 
 @dataclass(frozen=True)
@@ -181,95 +163,112 @@ class PlotSpec:
 STRIP, FORM = "strip", "formula"
 
 
-def _coeff(key, attr_s, a, b, q, fattr):
-    return PlotSpec(key, key, q, (Series("strip", STRIP, _mat(attr_s, a, b), "solid", 0),
-                                  Series("formula", FORM, _f(fattr), "dash", 1)))
+def _s(label, side, variable, style="solid", color=0, **sel):
+    return Series(label, side, variable, tuple(sel.items()), style, color)
 
 
-def _methods(get, k):
-    return tuple(Series(f"strip {m.upper()}", STRIP, get(m, k), st, c)
+def _pair(variable, i, j, formula=True):
+    sel = dict(influenced_dof=DOF[i], dof=DOF[j])
+    out = (_s("strip", STRIP, variable, "solid", 0, **sel),)
+    return out + ((_s("formula", FORM, variable, "dash", 1, **sel),) if formula else ())
+
+
+def _methods(variable, k):
+    return tuple(_s(f"strip {m.upper()}", STRIP, variable, st, c, exciting_method=m, influenced_dof=DOF[k])
                  for m, st, c in (("exact", "solid", 0), ("nsm", "dashdot", 2), ("stf", "dot", 3)))
+
+
+def _force(key, title, variable, k, q):
+    return PlotSpec(key, title, q, _methods(variable, k) + (_s("formula", FORM, variable, "dash", 1,
+                                                               influenced_dof=DOF[k]),), True)
+
+
+def _fk(key, title, k, q):
+    sel = dict(influenced_dof=DOF[k])
+    return PlotSpec(key, title, q, (_s("strip", STRIP, "froude_krylov", "solid", 0, **sel),
+                                    _s("formula", FORM, "froude_krylov", "dash", 1, **sel)), True)
+
+
+def _rao(key, title, k, q, formula=False):
+    series = (_s("strip EXACT", STRIP, "rao", "solid", 0, exciting_method="exact", dof=DOF[k]),)
+    if formula:
+        series += (_s("strip NSM", STRIP, "rao", "dashdot", 2, exciting_method="nsm", dof=DOF[k]),
+                   _s("formula", FORM, "rao", "dash", 1, dof=DOF[k]))
+    return PlotSpec(key, title, q, series, True)
+
+
+def _steady(name, label, m, mo, style, color):
+    return _s(label, STRIP, name, style, color, exciting_method=m, motion=mo)
 
 
 TABS: dict[str, tuple[PlotSpec, ...]] = {
     "Coefficients": (
-        _coeff("A33", "added_mass", 2, 2, "A33", "A33"),
-        _coeff("B33", "damping", 2, 2, "B33", "B33"),
-        _coeff("A55", "added_mass", 4, 4, "A55", "A55"),
-        _coeff("B55", "damping", 4, 4, "B55", "B55"),
+        PlotSpec("A33", "A33", "A33", _pair("added_mass", 2, 2)),
+        PlotSpec("B33", "B33", "B33", _pair("damping", 2, 2)),
+        PlotSpec("A55", "A55", "A55", _pair("added_mass", 4, 4)),
+        PlotSpec("B55", "B55", "B55", _pair("damping", 4, 4)),
     ),
     "Forces": (
-        PlotSpec("E3S", "E3S heave scattering", "F", _methods(_scat, 2) + (Series("formula", FORM, _f("E3S"), "dash", 1),), True),
-        PlotSpec("E5S", "E5S pitch scattering", "M", _methods(_scat, 4) + (Series("formula", FORM, _f("E5S"), "dash", 1),), True),
-        PlotSpec("E3FK", "Froude-Krylov heave", "F", (Series("strip", STRIP, _fk(2), "solid", 0),
-                                                      Series("formula", FORM, _f("E3FK"), "dash", 1)), True),
-        PlotSpec("E5FK", "Froude-Krylov pitch", "M", (Series("strip", STRIP, _fk(4), "solid", 0),
-                                                      Series("formula", FORM, _f("E5FK"), "dash", 1)), True),
-        PlotSpec("E3", "total heave force", "F", _methods(_exc, 2) + (Series("formula", FORM, _f("E3"), "dash", 1),), True),
-        PlotSpec("E5", "total pitch moment", "M", _methods(_exc, 4) + (Series("formula", FORM, _f("E5"), "dash", 1),), True),
+        _force("E3S", "E3S heave scattering", "scattering", 2, "F"),
+        _force("E5S", "E5S pitch scattering", "scattering", 4, "M"),
+        _fk("E3FK", "Froude-Krylov heave", 2, "F"),
+        _fk("E5FK", "Froude-Krylov pitch", 4, "M"),
+        _force("E3", "total heave force", "exciting", 2, "F"),
+        _force("E5", "total pitch moment", "exciting", 4, "M"),
     ),
     "Motions": (
-        PlotSpec("heave", "heave RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 2), "solid", 0),
-                                          Series("strip NSM", STRIP, _rao("nsm", 2), "dashdot", 2),
-                                          Series("formula", FORM, _f("rao_heave"), "dash", 1)), True),
-        PlotSpec("pitch", "pitch RAO", "R", (Series("strip EXACT", STRIP, _rao("exact", 4), "solid", 0),
-                                          Series("strip NSM", STRIP, _rao("nsm", 4), "dashdot", 2),
-                                          Series("formula", FORM, _f("rao_pitch"), "dash", 1)), True),
-        PlotSpec("surge", "surge RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 0), "solid", 0),), True),
-        PlotSpec("sway", "sway RAO", "T", (Series("strip EXACT", STRIP, _rao("exact", 1), "solid", 0),), True),
-        PlotSpec("roll", "roll RAO", "R", (Series("strip EXACT", STRIP, _rao("exact", 3), "solid", 0),), True),
-        PlotSpec("yaw", "yaw RAO", "R", (Series("strip EXACT", STRIP, _rao("exact", 5), "solid", 0),), True),
+        _rao("heave", "heave RAO", 2, "T", formula=True),
+        _rao("pitch", "pitch RAO", 4, "R", formula=True),
+        _rao("surge", "surge RAO", 0, "T"),
+        _rao("sway", "sway RAO", 1, "T"),
+        _rao("roll", "roll RAO", 3, "R"),
+        _rao("yaw", "yaw RAO", 5, "R"),
     ),
     "Coupling": (
-        PlotSpec("A35", "A35 heave-pitch", "A35", (Series("strip", STRIP, _mat("added_mass", 2, 4), "solid", 0),
-                                                    Series("formula", FORM, _f("A35"), "dash", 1))),
-        PlotSpec("A53", "A53 pitch-heave", "A35", (Series("strip", STRIP, _mat("added_mass", 4, 2), "solid", 0),)),
-        PlotSpec("B35", "B35 heave-pitch", "B35", (Series("strip", STRIP, _mat("damping", 2, 4), "solid", 0),
-                                                    Series("formula", FORM, _f("B35"), "dash", 1))),
-        PlotSpec("B53", "B53 pitch-heave", "B35", (Series("strip", STRIP, _mat("damping", 4, 2), "solid", 0),)),
+        PlotSpec("A35", "A35 heave-pitch", "A35", _pair("added_mass", 2, 4)),
+        PlotSpec("A53", "A53 pitch-heave", "A35", _pair("added_mass", 4, 2, formula=False)),
+        PlotSpec("B35", "B35 heave-pitch", "B35", _pair("damping", 2, 4)),
+        PlotSpec("B53", "B53 pitch-heave", "B35", _pair("damping", 4, 2, formula=False)),
     ),
     "Steady forces": (
         PlotSpec("RAW", "added resistance", "D", (
-            Series("strip EXACT free", STRIP, _steady("added_resistance", "exact", "free"), "solid", 0),
-            Series("strip NSM free", STRIP, _steady("added_resistance", "nsm", "free"), "dashdot", 2),
-            Series("strip EXACT fixed", STRIP, _steady("added_resistance", "exact", "fixed"), "dot", 0),
-            Series("strip NSM fixed", STRIP, _steady("added_resistance", "nsm", "fixed"), "dot", 2),
-            Series("STAwave-2", FORM, _f_ar("stawave2"), "dash", 1),
-            Series("Liu 2020", FORM, _f_ar("liu2020"), "dash", 4))),
+            _steady("added_resistance", "strip EXACT free", "exact", "free", "solid", 0),
+            _steady("added_resistance", "strip NSM free", "nsm", "free", "dashdot", 2),
+            _steady("added_resistance", "strip EXACT fixed", "exact", "fixed", "dot", 0),
+            _steady("added_resistance", "strip NSM fixed", "nsm", "fixed", "dot", 2),
+            _s("STAwave-2", FORM, "formula_added_resistance", "dash", 1, resistance_method="stawave2"),
+            _s("Liu 2020", FORM, "formula_added_resistance", "dash", 4, resistance_method="liu2020"))),
         PlotSpec("SWAY", "steady sway force", "D", (
-            Series("strip EXACT free", STRIP, _steady("sway_force", "exact", "free"), "solid", 0),
-            Series("strip EXACT fixed", STRIP, _steady("sway_force", "exact", "fixed"), "dot", 0))),
+            _steady("sway_force", "strip EXACT free", "exact", "free", "solid", 0),
+            _steady("sway_force", "strip EXACT fixed", "exact", "fixed", "dot", 0))),
         PlotSpec("YAW", "steady yaw moment", "N", (
-            Series("strip EXACT free", STRIP, _steady("yaw_moment", "exact", "free"), "solid", 0),
-            Series("strip EXACT fixed", STRIP, _steady("yaw_moment", "exact", "fixed"), "dot", 0))),
+            _steady("yaw_moment", "strip EXACT free", "exact", "free", "solid", 0),
+            _steady("yaw_moment", "strip EXACT fixed", "exact", "fixed", "dot", 0))),
     ),
 }
 
 
 def formula_series(series: Series, fres, n: int, notes: list | None = None):
-    """The formula curve (n,) or None when the result lacks it; warnings (engine.RangeWarning of a
-    lazily evaluated quantity) are appended to ``notes`` instead of raised."""
-    import warnings
-
-    try:
-        with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
-            y = _flat(series.get(fres), n)
-        if notes is not None:
-            for w in caught:
-                t = str(w.message)
-                if t not in notes:
-                    notes.append(t)
-        return y
-    except Exception:  # noqa: BLE001 - a quantity the formula side does not carry (yet)
-        return None
+    """The formula curve (n,) from the formula result's dataset; the dataset's notes (the formulas' and the
+    empirical added resistance's range notes) are appended to ``notes``."""
+    ds = dataset_of(fres)
+    if notes is not None:
+        for t in ds.attrs.get("notes", ()):
+            if t not in notes:
+                notes.append(t)
+    return _flat(series.values(ds), n)
 
 
 def strip_series(series: Series, sres, i: int, j: int):
-    try:
-        return np.asarray(series.get(sres, i, j)).reshape(-1)
-    except Exception:  # noqa: BLE001 - a quantity the strip side does not carry (yet)
-        return None
+    """The strip curve at speed ``i`` and heading ``j`` from the strip result's dataset."""
+    return np.asarray(series.values(dataset_of(sres))[i, j]).reshape(-1)
+
+
+def _flat(value, n: int | None = None) -> np.ndarray:
+    a = np.asarray(value)
+    if n is not None and a.size == n:
+        return a.reshape(-1)
+    return a[0, 0] if a.ndim >= 3 else a.reshape(-1)
 
 
 # ---------------------------------------------------------------- comparison table
@@ -284,21 +283,18 @@ COMPARE_AR = "liu2020"  # the formula side's empirical added resistance in the t
 
 def formula_side(fres, names, nondim: bool) -> dict:
     """{quantity: (n_speed, n_heading, n_wavelength)} of a FormulaResult as engine.compare pairs them
-    (same names, same seed 000 non-dimensional forms), for the table before a strip run exists."""
-    p, rho, g = fres.particulars, fres.rho, fres.g
+    (engine.comparison.formula_value and the seed forms of engine.variables), for the table before a
+    strip run exists."""
+    from seasheet.engine.comparison import formula_value, plain_scale
+
+    p = fres.particulars
+    k0 = (np.asarray(fres.omega) ** 2 / fres.g)[None, None, :]
     out = {}
     for n in names:
-        v = np.asarray(fres.added_resistance(COMPARE_AR) if n == "added_resistance" else getattr(fres, n))
+        v = formula_value(fres, n, COMPARE_AR)
         if nondim:
-            if n == "rao_heave":
-                sc = 1.0
-            elif n == "rao_pitch":
-                sc = 1.0 / (np.asarray(fres.omega) ** 2 / g)[None, None, :]
-            elif n == "added_resistance":
-                sc = p.L / (rho * g * p.B ** 2)
-            else:
-                sc = fres.nondim_scale(n)
-            v = v * sc
+            plain = n in ("rao_heave", "rao_pitch", "added_resistance")
+            v = v * (plain_scale(n, L=p.L, B=p.B, rho=fres.rho, g=fres.g, k0=k0) if plain else fres.nondim_scale(n))
         out[n] = v
     return out
 

@@ -198,7 +198,8 @@ class FormulaResult:
         return r
 
     def to_xarray(self, added_resistance: bool = True):
-        """The labelled dataset (xarray.Dataset), with the strip result's names (engine.variables).
+        """The labelled dataset (xarray.Dataset), with the strip result's names (engine.variables):
+        :meth:`labelled` as a Dataset.
 
         DOFs heave and pitch; ``added_mass``, ``damping`` (influenced_dof, dof) with the couplings A35 = A53,
         B35 = B53 (docs/formulas.md (M4)); ``froude_krylov``, ``scattering``, ``exciting`` (influenced_dof);
@@ -206,7 +207,11 @@ class FormulaResult:
         'stawave2', 'liu2020') when ``added_resistance``; its range notes go to the ``notes`` attribute
         (no warning is raised here). Complex values stay complex; engine convention (``convention``).
         """
-        from ..dataset import build, condition_coords
+        return self.labelled(added_resistance).to_xarray()
+
+    def labelled(self, added_resistance: bool = True):
+        """The labelled arrays of :meth:`to_xarray` without building a Dataset (engine.dataset.Labelled)."""
+        from ..dataset import condition_coords, label
 
         def pair(a, b, c, d):  # [[a, b], [c, d]] on the grid
             return np.stack([np.stack([a, b], -1), np.stack([c, d], -1)], -2)
@@ -242,7 +247,7 @@ class FormulaResult:
                       "mass": float(self.mass), "inertia55": float(self.inertia55), "kyy": float(self.kyy),
                       "C33": float(r.C33), "C35": float(r.C35), "C53": float(r.C53), "C55": float(r.C55),
                       "notes": notes, "assumptions": list(self.assumptions)}
-        return build(arrays, coords, dofs={"influenced_dof": ("heave", "pitch"), "dof": ("heave", "pitch")},
+        return label(arrays, coords, dofs={"influenced_dof": ("heave", "pitch"), "dof": ("heave", "pitch")},
                      resistance_methods=methods, attributes=attributes)
 
     def to_netcdf(self, path) -> None:

@@ -201,3 +201,22 @@ def nondim_factor(key: str, *, L, B, rho, g, k0=None, omega_e=None):
         return 1.0 / np.asarray(k0, float)
     return {"F": 1.0 / (rho * g * B * L), "M": 1.0 / (rho * g * B * L**2), "T": 1.0,
             "R'": L / (rho * g * B**2), "Y'": L / (rho * g * B**2), "N'": 1.0 / (rho * g * L * B)}[key]
+
+
+def markdown_table() -> str:
+    """The table of :data:`VARIABLES` and :data:`SYMBOLS` as docs/results.md shows it (a test keeps the
+    two equal): ``python3 -m seasheet.engine.variables`` prints it."""
+    lines = ["| variable | dimensions after (froude, heading_deg, wavelength_ratio) | units | long name |",
+             "|---|---|---|---|"]
+    for name, v in VARIABLES.items():
+        dims = ", ".join(v.dims) if v.conditions else "(" + ", ".join(v.dims) + ") only"
+        lines.append(f"| `{name}` | {dims or '-'} | {unit(name)} | {v.long_name} |")
+    lines += ["", "| seed symbol | variable | selection | non-dimensional form |", "|---|---|---|---|"]
+    for name, s in SYMBOLS.items():
+        sel = ", ".join(f"{k}={v}" for k, v in s.sel.items()) or "-"
+        lines.append(f"| {name} | `{s.variable}` | {sel} | {s.nondim_label} |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(markdown_table())

@@ -187,3 +187,11 @@ def test_steady_forces_have_one_cache(runs, monkeypatch):
     s.to_xarray()
     assert len(count) == 1 and np.array_equal(first, s.added_resistance("exact", "free"))
     assert not any(k.startswith("_steady") for k in vars(s))
+
+
+def test_docs_show_the_one_table():
+    # docs/results.md shows engine.variables' table as `python3 -m seasheet.engine.variables` prints it
+    from pathlib import Path
+
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "results.md").read_text(encoding="utf-8")
+    assert variables.markdown_table() in doc

@@ -427,11 +427,39 @@ def assemble(plan: StripPlan, sections: SectionSolutions, synthesis: Synthesis) 
 
 
 def iter_strip(hull, conditions, options=None, rho=None, g=None):
-    """Run the strip theory as a generator of Progress; returns the StripResult (StopIteration.value).
+    """Run the strip theory as a generator of progress; it returns the StripResult.
 
-    hull: engine.Hull; conditions: engine.Conditions; options: engine.StripOptions (defaults if None);
-    rho, g: None means the hull's density and the default gravity of engine.constants.
-    The stages: :func:`prepare` -> :func:`solve_sections` (the yields) -> :func:`synthesise` -> :func:`assemble`.
+    Parameters
+    ----------
+    hull : engine.Hull
+        The hull, its sections and mass properties.
+    conditions : engine.Conditions
+        Speeds (Froude numbers) × headings (deg) × wavelengths (λ/L).
+    options : engine.StripOptions, optional
+        Panels, spacing, irregular frequencies, end terms; the defaults when None.
+    rho, g : float, optional
+        Water density (kg/m³) and gravity (m/s²); None means the hull's density and
+        ``engine.constants``' gravity.
+
+    Yields
+    ------
+    engine.Progress
+        ``(done, total, stage)`` between the batches of the 2D solver, and once at the end.
+
+    Returns
+    -------
+    engine.StripResult
+        As ``StopIteration.value``.
+
+    Raises
+    ------
+    engine.InputError
+        Every bad input, named.
+
+    Notes
+    -----
+    The stages: :func:`prepare` -> :func:`solve_sections` (the yields) -> :func:`synthesise` ->
+    :func:`assemble` (docs/strip.md); seed 001 §2-§5.
     """
     plan = prepare(hull, conditions, options, rho, g)
     sections = yield from solve_sections(plan)
@@ -480,10 +508,41 @@ def _step_through(gen, progress, cancelled, what):
 
 
 def solve_strip(hull, conditions, options=None, progress=None, rho=None, g=None):
-    """Strip theory over speeds × headings × wavelengths (API.md): returns a StripResult.
+    """Strip theory (Kashiwagi's INSM, seed 001) over speeds × headings × wavelengths.
 
-    progress(done, total, stage) is called between batches; returning False cancels the run and
-    raises engine.Cancelled.
+    Parameters
+    ----------
+    hull : engine.Hull
+        The hull, its sections and mass properties.
+    conditions : engine.Conditions
+        Speeds (Froude numbers) × headings (deg) × wavelengths (λ/L).
+    options : engine.StripOptions, optional
+        Panels, spacing, irregular frequencies, end terms; the defaults when None.
+    progress : callable, optional
+        ``progress(done, total, stage)`` is called between batches; returning False cancels.
+    rho, g : float, optional
+        Water density (kg/m³) and gravity (m/s²); None means the hull's and ``engine.constants``'.
+
+    Returns
+    -------
+    engine.StripResult
+        Coefficients, forces and motions on the (n_speed, n_heading, n_wavelength) grid, about G.
+
+    Raises
+    ------
+    engine.InputError
+        Every bad input, named.
+    engine.Cancelled
+        When ``progress`` returns False.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> hull = engine.example_hull("modified-wigley").with_sections(20)
+    >>> r = engine.solve_strip(hull, engine.Conditions(froude=0.2, headings_deg=180, wavelength_ratios=1.0),
+    ...                        engine.StripOptions(n_panels=10))
+    >>> r.rao().shape
+    (1, 1, 1, 6)
     """
     relay = None if progress is None else (lambda p: progress(p.done, p.total, p.stage))
     return drive(iter_strip(hull, conditions, options, rho=rho, g=g), relay, what="strip run")[0]

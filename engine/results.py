@@ -440,9 +440,26 @@ class StripResult:
 
 
 def concat_results(results, dim: str = "wavelength_ratio") -> StripResult:
-    """One StripResult from runs of the same hull, options and speeds × headings that differ only in
-    their wavelengths (the GUI runs the wavelengths in parts so curves fill in). One part is returned
-    as it is."""
+    """One StripResult from runs that differ only in their wavelengths.
+
+    Parameters
+    ----------
+    results : sequence of StripResult
+        Runs of the same hull and options over the same speeds × headings (None entries are skipped).
+    dim : str
+        The dimension to join along; only "wavelength_ratio".
+
+    Returns
+    -------
+    StripResult
+        The runs joined in the order given; the one run itself when there is one. Its steady forces are
+        the runs' own, joined (each condition's is independent of the others, docs/farfield.md).
+
+    Raises
+    ------
+    engine.InputError
+        No run, or runs on different hulls, speeds or headings.
+    """
     parts = [r for r in results if r is not None]
     if dim != "wavelength_ratio":
         raise InputError.single("dim", dim, "'wavelength_ratio' (runs split along the wavelengths)")

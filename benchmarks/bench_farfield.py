@@ -236,7 +236,8 @@ def open_ends():
         v = (r.added_resistance()[0, 0, 1], r.sway_force()[0, 0, 0], r.added_resistance(options=o)[0, 0, 1],
              r.sway_force(options=o)[0, 0, 0])
         print(f"| {ns} × {npn} | " + " | ".join(f"{x:.0f}" for x in v) + " |")
-    # a condition alone and in a sweep (/tmp/findings.md 09:15): S-175 and box, 12 sections × 10 panels
+    # a condition alone and in a sweep (docs/farfield.md, "Batch independence"; tests/test_farfield_batch.py):
+    # S-175 and box, 12 sections × 10 panels
     sweep = engine.Conditions(froude=[0.0, 0.15, 0.3], headings_deg=[180.0, 110.0, 30.0],
                               wavelength_ratios=[0.4, 0.9, 1.7, 3.0])
     print("\n## A condition alone and in the 36-condition sweep (12 sections × 10 panels)\n")

@@ -1,4 +1,4 @@
-"""A condition's steady forces do not depend on the other conditions of the run (/tmp/findings.md 09:15).
+"""A condition's steady forces do not depend on the other conditions of the run (docs/farfield.md, "Batch independence").
 
 On open-ended hulls (S-175 transom and cut bulb, the box's end walls) the Fourier tails (234)-(242) do not
 converge in the number of terms, so any batch-wide setting (terms, θ grid, panel count) shows up in the

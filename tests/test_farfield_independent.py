@@ -299,7 +299,7 @@ def test_forward_speed_residual_is_the_interpolation(run, method, motion):
 
 
 def test_integrator_case_reproduced(run):
-    # source: /tmp/findings.md 08:50 (integrator): exact, head seas, λ/L 0.5: fixed K_AW 0.75 at Fn 0 and
+    # source: docs/farfield_check.md, "The integrator's finding of 08:50": exact, head seas, λ/L 0.5: fixed K_AW 0.75 at Fn 0 and
     # 0.24 at Fn 0.2, free 1.96 at Fn 0. The brute force gives the same numbers, so they are what
     # (146) makes of the strip run's Kochin functions, not an artefact of engine.farfield.
     eng_fixed, eng_free = engine_nd(run, "exact", "fixed")[0], engine_nd(run, "exact", "free")[0]
@@ -360,7 +360,7 @@ def test_zero_speed_oblique_short_waves_sway_force_wall_reflection(run):
         assert Y[idx(0.0, 135.0, lam)] == pytest.approx(limit, rel=0.10)
 
 
-@pytest.mark.xfail(strict=True, reason="/tmp/findings.md 08:55 (farfield check): fixed-body R' in short "
+@pytest.mark.xfail(strict=True, reason="docs/farfield.md, 'Speed dependence in head seas': fixed-body R' in short "
                    "head waves falls with speed (λ/L 0.15: 0.25 at Fn 0, 0.06 at Fn 0.2) where Faltinsen's "
                    "factor 1 + 2ω0U/g ≈ 3.6 predicts a rise; reproduced by the brute force, so it comes from "
                    "the strip Kochin functions under (146), not from engine.farfield")

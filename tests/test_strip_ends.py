@@ -297,10 +297,10 @@ def test_end_terms_option_is_validated():
     assert res.options == opt
 
 
-# --- findings (/tmp/findings.md) ---------------------------------------------------------------
+# --- findings of the robustness sweep (docs/robustness.md, "Findings" 7 and 8) ----------------
 
 def test_hull_section_spacing_is_kept_and_cosine_option_respaces():
-    # finding 08:47: solve_strip re-discretised a with_sections(n, "cosine") hull to the default "uniform"
+    # robustness finding 8: solve_strip re-discretised a with_sections(n, "cosine") hull to the default "uniform"
     base = engine.example_hull("modified-wigley")
     c = engine.Conditions(froude=0.2, headings_deg=150.0, wavelength_ratios=[0.5, 1.0])
     opt = engine.StripOptions(n_panels=10)
@@ -313,7 +313,7 @@ def test_hull_section_spacing_is_kept_and_cosine_option_respaces():
 
 
 def test_steady_force_nans_are_listed():
-    # finding 08:42/08:52: steady forces NaN where ω ≤ 0 (region III, solved since) or τ = 1/4, with no .failures entry
+    # robustness finding 7: steady forces NaN where ω ≤ 0 (region III, solved since) or τ = 1/4, with no .failures entry
     hull = engine.example_hull("modified-wigley").with_sections(20)
     lam = [0.3, 1.0, 8 * math.pi * 0.3**2]  # region III; region I; τ = Uω/g = 1/4 exactly (λ/L = 8π Fn²)
     r = engine.solve_strip(hull, engine.Conditions(froude=0.3, headings_deg=0.0, wavelength_ratios=lam),

@@ -239,6 +239,8 @@ def test_wheel_holds_only_the_seasheet_package(wheel):
             rel = path.relative_to(REPO / folder).as_posix()
             if path.suffix in (".py", ".json", ".csv"):
                 assert f"{prefix}/{rel}" in names, f"{folder}/{rel} is not in the wheel"
+    for py in (REPO / "seasheet").glob("*.py"):  # the package root: __init__ and __main__
+        assert f"seasheet/{py.name}" in names, f"seasheet/{py.name} is not in the wheel"
     data = [n for n in names if n.startswith("seasheet/resources/") and n.endswith((".json", ".csv"))]
     assert any(n.endswith("modified-wigley.json") for n in data) and any(n.endswith(".csv") for n in data), data
     entry_points = zipfile.ZipFile(wheel).read(f"seasheet-{version}.dist-info/entry_points.txt").decode()

@@ -1,6 +1,6 @@
 """The README's examples run as written (issue 10, item 2; STYLE.md "Examples in the README run").
 
-Every headless `seasheet ...` command in README.md's ```bash blocks runs in a temporary directory
+Every headless `seasheet ...` (or `python3 -m seasheet ...`) command in README.md's ```bash blocks runs in a temporary directory
 with a time limit and must exit 0 and leave the outputs it names; `pip install` steps and the bare
 GUI command are skipped. The ```python block runs in a subprocess (RangeWarnings are expected there:
 the example hull is a 2 m model, outside STAwave-2's range, and pytest would turn them into errors).
@@ -14,6 +14,7 @@ import shlex
 import shutil
 import subprocess
 import sys
+import sysconfig
 import zipfile
 from pathlib import Path
 
@@ -41,7 +42,9 @@ def readme_commands():
                     argv = shlex.split(part, comments=True)
                 except ValueError:
                     continue
-                if not argv or argv[0] != "seasheet" or "install" in argv:
+                if argv[:3] in (["python3", "-m", "seasheet"], ["python", "-m", "seasheet"]):
+                    argv = ["python3 -m seasheet", *argv[3:]]  # the module form of the same command
+                if not argv or argv[0] not in ("seasheet", "python3 -m seasheet") or "install" in argv:
                     continue
                 if len(argv) < 2 or argv[1] not in HEADLESS:
                     continue  # the bare `seasheet` opens the GUI
@@ -50,16 +53,30 @@ def readme_commands():
     return out
 
 
+def _script():
+    """This environment's ``seasheet`` script (PATH may hold another install's first), else PATH's."""
+    here = Path(sysconfig.get_path("scripts")) / ("seasheet.exe" if os.name == "nt" else "seasheet")
+    return str(here) if here.is_file() else shutil.which("seasheet")
+
+
+def _runnable(argv):
+    """The argument list to run: the console script, or this interpreter for ``python3 -m seasheet``."""
+    if argv[0] == "python3 -m seasheet":
+        return [sys.executable, "-m", "seasheet", *argv[1:]]
+    return [_script(), *argv[1:]]
+
+
 def test_readme_has_headless_examples():
     cmds = readme_commands()
     assert len(cmds) >= 3, cmds
-    assert any(c[1] == "run" for c in cmds) and shutil.which("seasheet")
+    assert any(c[1] == "run" for c in cmds) and _script()
+    assert any(c[0] == "python3 -m seasheet" for c in cmds)  # the module form is shown and run too
 
 
-@pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a[1:]))
+@pytest.mark.parametrize("argv", readme_commands(), ids=lambda a: " ".join(a))
 def test_readme_command_runs(argv, tmp_path):
     env = dict(os.environ, QT_QPA_PLATFORM="offscreen")
-    proc = subprocess.run(argv, cwd=tmp_path, capture_output=True, text=True, timeout=TIME_LIMIT_S, env=env)
+    proc = subprocess.run(_runnable(argv), cwd=tmp_path, capture_output=True, text=True, timeout=TIME_LIMIT_S, env=env)
     assert proc.returncode == 0, f"{' '.join(argv)} exited {proc.returncode}\n{proc.stderr[-2000:]}"
     # every output the command names exists and is not empty
     for opt in ("--xlsx", "--json", "--csv"):
@@ -112,6 +129,6 @@ def test_readme_main_job_falls_back_without_a_display(tmp_path):
     block = next(b for b in _blocks("bash") if "seasheet ||" in b)
     assert "seasheet run" in block.split("seasheet ||", 1)[1]
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM")}
-    proc = subprocess.run(["seasheet"], cwd=tmp_path, capture_output=True, text=True, timeout=60, env=env)
+    proc = subprocess.run([_script()], cwd=tmp_path, capture_output=True, text=True, timeout=60, env=env)
     assert proc.returncode != 0
     assert "display" in (proc.stderr + proc.stdout).lower()

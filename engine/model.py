@@ -29,7 +29,27 @@ def _f(unit: str, doc: str, default=None, **kw):
 
 
 def field_info(record_type) -> dict[str, tuple[str, str]]:
-    """``{name: (unit, doc)}`` for a record type of this module."""
+    """Units and one-line descriptions of a record type's fields.
+
+    Parameters
+    ----------
+    record_type : type
+        A dataclass of this module (:class:`Particulars`, :class:`Conditions`, :class:`StripOptions`)
+        or another record built with the same field helper (``engine.Hydrostatics``).
+
+    Returns
+    -------
+    dict of str to (str, str)
+        ``{field name: (unit, description)}`` in field order; the unit is ``"-"`` for a pure number and
+        ``""`` for a field without metadata. The GUI shows the description as the tooltip and the unit
+        in table headers.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.field_info(engine.Particulars)["L"]
+    ('m', 'Length between perpendiculars L_pp')
+    """
     return {f.name: (f.metadata.get("unit", ""), f.metadata.get("doc", "")) for f in fields(record_type)}
 
 
@@ -82,7 +102,49 @@ def _as_tuple(values, name: str, p: Problems) -> tuple[float, ...] | None:
 class Particulars:
     """Principal particulars and mass properties (seed 000's inputs plus what motions need).
 
-    Axes are seed 001's: x forward from midship, z down from the waterline.
+    A frozen record; :meth:`validate` checks it. Axes are seed 001's: x forward from midship, z down
+    from the waterline. Each field's unit and description are also in :func:`field_info`.
+
+    Parameters
+    ----------
+    L : float
+        Length between perpendiculars L_pp, m.
+    B : float
+        Moulded breadth at the waterline, m.
+    d : float
+        Draught (level keel), m.
+    Cb : float
+        Block coefficient ∇/(L B d), -.
+    Cw : float
+        Waterplane-area coefficient A_W/(L B), -.
+    Cm : float, default 0.98
+        Midship-section coefficient A_M/(B d), -.
+    xf : float, default 0.0
+        LCF − LCG, positive forward (seed 000's x_f), m.
+    KG : float, default nan
+        Height of G above the keel, m.
+    OG : float, default nan
+        Depth of G below the waterline (d − KG), m.
+    LCG : float, default 0.0
+        Longitudinal position of G from midship, positive forward, m.
+    GM : float, default nan
+        Transverse metacentric height, m.
+    GML : float, default nan
+        Longitudinal metacentric height, m.
+    kxx, kyy, kzz : float, default nan
+        Roll, pitch and yaw radii of gyration about G, m (NaN: unset).
+
+    Notes
+    -----
+    Seed 000's closed forms read L, B, d, Cb, Cw and x_f (its section 2); the mass properties are what
+    the RAOs need. NaN marks a value not given; ``engine.Hull`` fills such defaults and notes them.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> p = engine.Particulars(L=175.0, B=25.4, d=9.5, Cb=0.572, Cw=0.706).validate()
+    >>> p.Cm
+    0.98
     """
 
     L: float = _f("m", "Length between perpendiculars L_pp")
@@ -102,7 +164,19 @@ class Particulars:
     kzz: float = _f("m", "Yaw radius of gyration about G", math.nan)
 
     def validate(self) -> Particulars:
-        """Raise :class:`engine.InputError` listing every problem; return self when valid."""
+        """Check every field and report all problems together.
+
+        Returns
+        -------
+        Particulars
+            ``self``, when every field is valid (so ``Particulars(...).validate()`` chains).
+
+        Raises
+        ------
+        engine.InputError
+            Listing every problem found (field, value, what is allowed): lengths that are not finite
+            and > 0, coefficients outside (0, 1], Cw < Cb, |xf| > L/2, radii of gyration ≤ 0.
+        """
         p = Problems()
         for name in ("L", "B", "d"):
             v = getattr(self, name)
@@ -132,7 +206,34 @@ class Particulars:
 
 @dataclass(frozen=True)
 class Conditions:
-    """The sweep: speeds × headings × wavelengths (scalars accepted)."""
+    """The sweep: speeds × headings × wavelengths (scalars accepted).
+
+    Every result has the leading dimensions ``shape`` = (n_speed, n_heading, n_wavelength), in the
+    order given here. Each argument is a number or an iterable of numbers (a numpy array, a list, a
+    generator read once); it is stored as a tuple of floats.
+
+    Parameters
+    ----------
+    froude : float or iterable of float, default (0.0,)
+        Froude numbers Fn = U/√(g L), -, each in [0, 1].
+    headings_deg : float or iterable of float, default (180.0,)
+        Wave headings β, deg, each in [-360, 360]: 180 head seas, 90 waves from port travelling to
+        starboard, 0 following seas.
+    wavelength_ratios : float or iterable of float, default (1.0,)
+        Wavelength over ship length λ/L, -, each > 0.
+
+    Raises
+    ------
+    engine.InputError
+        Naming every field that holds something other than real numbers (booleans, text, complex), is
+        empty, or has a value out of its range.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.Conditions(froude=0.15, headings_deg=[180, 135], wavelength_ratios=[0.8, 1.2, 1.6]).shape
+    (1, 2, 3)
+    """
 
     froude: tuple = _f("-", "Froude numbers Fn = U/√(g L)", default_factory=lambda: (0.0,))
     headings_deg: tuple = _f("deg", "Wave headings β: 180 head seas, 90 waves from port", default_factory=lambda: (180.0,))
@@ -172,7 +273,32 @@ END_TERMS = ("include", "closed", "seed")  # StripOptions.end_terms (docs/strip.
 
 @dataclass(frozen=True)
 class StripOptions:
-    """Numerical options of the strip run (the number of sections belongs to the hull)."""
+    """Numerical options of the strip run (the number of sections belongs to the hull).
+
+    Parameters
+    ----------
+    n_panels : int, default 30
+        Panels per half section, keel to waterline, from 4 to 400.
+    panel_spacing : {'uniform', 'cosine'}, default 'uniform'
+        Panel spacing on the section contour.
+    section_spacing : {'uniform', 'cosine'}, default 'uniform'
+        Section spacing along the length: ``'cosine'`` re-spaces the hull's sections; ``'uniform'``
+        keeps the hull's own (``Hull.with_sections`` sets them).
+    irregular_frequencies : {'remove', 'keep'}, default 'remove'
+        ``'remove'`` adds interior free-surface points to suppress the irregular frequencies of the 2D
+        problems; ``'keep'`` solves the plain integral equation.
+    roll_damping_ratio : float, default 0.0
+        Linear viscous roll damping as a fraction of critical damping, in [0, 1) (0: off).
+    end_terms : {'include', 'closed', 'seed'}, default 'include'
+        Hull ends: ``'include'`` adds end-wall and transom terms where an end is immersed;
+        ``'closed'`` also closes symmetric hulls with zero-area ends; ``'seed'`` gives seed 001's
+        closed-end sums exactly (docs/strip.md, "Ends").
+
+    Raises
+    ------
+    engine.InputError
+        Naming every option out of its range or not one of its choices.
+    """
 
     n_panels: int = _f("-", "Panels per half section, keel to waterline", 30)
     panel_spacing: str = _f("-", "Panel spacing on the contour: 'uniform' or 'cosine'", "uniform")
@@ -202,7 +328,17 @@ class StripOptions:
 
 
 class Progress(NamedTuple):
-    """What a long run reports between batches."""
+    """What a long run reports between batches (the value its generator yields).
+
+    Parameters
+    ----------
+    done : int
+        Units of work finished so far.
+    total : int
+        Units of work in the whole run (``done == total`` at the end).
+    stage : str
+        What the run is doing, for a status line (``"2D sections"``, ``"done"``).
+    """
 
     done: int
     total: int

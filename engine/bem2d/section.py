@@ -15,7 +15,23 @@ from .solver import solve_batch
 
 @dataclass(frozen=True, eq=False)
 class Section:
-    """One starboard half contour, keel (y = 0) to waterline (z = 0), z down; nodes in metres."""
+    """One starboard half contour, keel (y = 0) to waterline (z = 0), z down; nodes in metres.
+
+    Build one with :meth:`from_points` (which validates), :meth:`semicircle`, :meth:`rectangle` or
+    :meth:`lewis`; the constructor itself does not check its arrays.
+
+    Parameters
+    ----------
+    y : numpy.ndarray
+        (N+1,) half-breadths of the nodes, m, y ≥ 0, y[0] = 0.
+    z : numpy.ndarray
+        (N+1,) depths of the nodes below the waterline, m, z ≥ 0, z[-1] = 0.
+
+    Notes
+    -----
+    Seed 001 §2-§3: the section lies in the (y, z) plane with y starboard and z down; the port half is
+    its mirror image (the solver uses the symmetry).
+    """
 
     y: np.ndarray
     """(N+1,) half-breadths of the nodes, m, y ≥ 0, y[0] = 0."""
@@ -24,10 +40,37 @@ class Section:
 
     @classmethod
     def from_points(cls, y, z) -> Section:
-        """A section from its node coordinates, keel (y = 0) to waterline (z = 0); raises InputError on bad input.
+        """A section from its node coordinates, keel (y = 0) to waterline (z = 0).
 
         Points given waterline to keel are reversed; a keel half-breadth or waterline depth within
         1e-9 of the section's size is snapped to 0.
+
+        Parameters
+        ----------
+        y : array_like
+            Half-breadths of the nodes, m, ≥ 0 (starboard half); the first is 0 (the keel on the centre
+            plane), the last > 0 (a waterline breadth).
+        z : array_like
+            Depths of the nodes below the waterline, m, ≥ 0; the last is 0 (the waterline). The same
+            number of points as ``y``, at least 2 (one panel).
+
+        Returns
+        -------
+        Section
+            The validated contour.
+
+        Raises
+        ------
+        engine.InputError
+            Naming every problem: unequal lengths, fewer than 2 points, non-finite or negative
+            coordinates, a contour that does not start at the keel or end at the waterline, repeated
+            consecutive points.
+
+        Examples
+        --------
+        >>> from seasheet import engine
+        >>> engine.Section.from_points([0.0, 1.0, 1.0], [0.5, 0.5, 0.0]).n_panels
+        2
         """
         p = Problems()
         y = np.array(y, dtype=float).ravel()
@@ -65,7 +108,36 @@ class Section:
 
     @classmethod
     def semicircle(cls, radius, n_panels) -> Section:
-        """A half-immersed circle of the given radius, n_panels equal panels on the half contour."""
+        """A half-immersed circle with equal panels on the half contour.
+
+        Parameters
+        ----------
+        radius : float
+            Radius, m, finite and > 0.
+        n_panels : int
+            Panels on the quarter circle from the keel to the waterline, ≥ 2.
+
+        Returns
+        -------
+        Section
+            Nodes at equal angles, keel (y = 0, z = radius) to waterline (y = radius, z = 0).
+
+        Raises
+        ------
+        engine.InputError
+            If ``radius`` is not a finite length > 0 or ``n_panels`` is not an integer ≥ 2.
+
+        Notes
+        -----
+        The classic check case: tests/test_bem2d_semicircle.py compares its heave added mass and
+        damping with Ursell's (1949) multipole expansion.
+
+        Examples
+        --------
+        >>> from seasheet import engine
+        >>> engine.Section.semicircle(1.0, 24).n_panels
+        24
+        """
         p = Problems()
         if not (isinstance(radius, (int, float)) and math.isfinite(radius) and radius > 0):
             p.add("radius", radius, "a finite length > 0 m")
@@ -121,7 +193,23 @@ class Section:
 class SectionResult:
     """Sectional added mass and damping of one section (dimensional, per unit length).
 
-    Axis order sway, heave, roll about O (the waterline on the centre plane), seed 001 axes.
+    Axis order sway, heave, roll about O (the waterline on the centre plane), seed 001 axes. Returned
+    by :func:`solve_section`; the leading axis of the arrays is that of ``omega`` when it is an array.
+
+    Parameters
+    ----------
+    omega : numpy.ndarray
+        (n_omega,) or () circular frequencies, rad/s.
+    added_mass : numpy.ndarray
+        (…, 3, 3) A_jk, kg/m (sway/heave), kg·m/m (coupling with roll), kg·m²/m (roll).
+    damping : numpy.ndarray
+        (…, 3, 3) B_jk, kg/(m·s) and the same length powers as ``added_mass``.
+    kochin : numpy.ndarray
+        (…, 3) complex [μ2, σ3, μ4] of seed 001 (116)-(118), m (m² for roll); 0 at omega = inf.
+    rho : float
+        Density used, kg/m³.
+    g : float
+        Gravity used, m/s².
     """
 
     omega: np.ndarray
@@ -139,9 +227,44 @@ class SectionResult:
 
 
 def solve_section(section, omega, rho=None, g=None, irregular="remove") -> SectionResult:
-    """Added mass and damping (3, 3) over sway, heave, roll about O; a leading axis when omega is an array.
+    """Added mass and damping (3, 3) over sway, heave, roll about O of one section.
 
-    ``omega = math.inf`` gives the high-frequency limit (φ = 0 on the free surface, no damping).
+    Parameters
+    ----------
+    section : Section
+        The half contour.
+    omega : float or array_like
+        Circular frequencies, rad/s, each > 0; ``math.inf`` gives the high-frequency limit (φ = 0 on
+        the free surface, no damping). An array adds a leading axis to every result array.
+    rho : float, optional
+        Water density, kg/m³ (None: ``engine.constants.RHO``, sea water 1025 kg/m³).
+    g : float, optional
+        Gravity, m/s² (None: ``engine.constants.G``).
+    irregular : {'remove', 'keep'}, default 'remove'
+        ``'remove'`` suppresses the irregular frequencies with interior free-surface points.
+
+    Returns
+    -------
+    SectionResult
+        ``added_mass`` and ``damping`` (…, 3, 3) per unit length, and the radiation Kochin functions.
+
+    Raises
+    ------
+    engine.InputError
+        If ``section`` is not a :class:`Section`, a frequency is not > 0, or ``rho``/``g`` are invalid.
+
+    Notes
+    -----
+    Seed 001 §2-§3: the integral equation (29) with the free-surface Green function (30) at K = ω²/g,
+    forces from the pressure integrals, Kochin functions (116)-(118). The solver is described in
+    docs/bem2d.md.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> res = engine.solve_section(engine.Section.semicircle(1.0, 24), [0.5, 1.0, 2.0])
+    >>> res.added_mass.shape
+    (3, 3, 3)
     """
     rho, g = constants.resolve(rho, g)
     if not isinstance(section, Section):

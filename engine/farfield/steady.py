@@ -37,7 +37,53 @@ _CHUNK = 24  # conditions per vectorised batch (bounds memory: (chunk, 48, n_k) 
 
 @dataclass(frozen=True)
 class FarFieldOptions:
-    """Numerical settings of the k-integrals; the defaults give 3 significant figures."""
+    """Numerical settings of the k-integrals; the defaults give 3 significant figures.
+
+    A frozen record (hashable: results cache their steady forces per options); :meth:`validate`
+    checks it. Lengths in k are non-dimensional, k·a with a = L/2.
+
+    Parameters
+    ----------
+    n_theta : int, default 8
+        Least number of Gauss panels (6 points each) in θ on the finite range k2 < k < k3, seed 001
+        (158), (213); ≥ 4.
+    theta_phase : float, default 3.0
+        Largest phase, rad, of the Kochin functions' oscillation across one θ-panel: sets the panel
+        count on long ranges (short waves at low speed, where k3 − k2 ≈ 2K).
+    n_fourier : int, default 256
+        Fourier (Glauert) terms of the semi-infinite tails, seed 001 (234)-(242); ≥ 4.
+    panel_dk : float, default 2.0
+        Width in k·a of the first Gauss panel on the semi-infinite ranges (the Kochin functions
+        oscillate with period ≈ π); the next ones grow by 8 % each up to 1.5 × this.
+    n_gauss_panel : int, default 4
+        Gauss-Legendre points per panel on the semi-infinite ranges, (159), (205), (218), (226); ≥ 2.
+    k_span : float, default 160.0
+        Length in k·a of the numerically integrated part of each semi-infinite range (the Fourier
+        tails carry the rest).
+    end_treatment : {'auto', 'none', 'taper', 'cutoff'}, default 'auto'
+        ``'auto'``: seed 001's method (``'none'``) for every condition whose Q and M vanish at the end
+        stations (closed ends), ``'cutoff'`` for those with an open end, where the tails' closed-end
+        assumption fails and their value would depend on ``n_fourier``; ``'none'``: seed 001 at the
+        hull's sections for every condition; ``'taper'``: Q, M brought smoothly to zero at the ends over
+        ``taper_length`` so that the tails' assumption Q(±1) = 0 holds; ``'cutoff'``: the
+        semi-infinite ranges end at |k| = ``cutoff_kL``/L, without Fourier tails.
+    taper_length : float, default 0.05
+        Taper length as a fraction of L, in (0, 0.5) (only with ``end_treatment="taper"``).
+    cutoff_kL : float, default 40π
+        Cut-off wave number times L, > 0 (only with ``end_treatment="cutoff"``): 40π is a longitudinal
+        wavelength of L/20.
+
+    Notes
+    -----
+    docs/farfield.md gives the equations, the choices the seed leaves open, the measured convergence
+    and the open-end study behind ``end_treatment="auto"``.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.FarFieldOptions(end_treatment="none").validate().n_fourier
+    256
+    """
 
     n_theta: int = 8
     """Least number of Gauss panels (6 points each) in θ on the finite range k2 < k < k3, seed 001 (158), (213)."""
@@ -66,6 +112,18 @@ class FarFieldOptions:
     """Cut-off wave number times L (only with ``end_treatment="cutoff"``): 40π is a longitudinal wavelength of L/20."""
 
     def validate(self) -> FarFieldOptions:
+        """Check every option and report all problems together.
+
+        Returns
+        -------
+        FarFieldOptions
+            ``self``, when every option is valid.
+
+        Raises
+        ------
+        engine.InputError
+            Naming every option out of its range or not one of its choices.
+        """
         p = Problems()
         for name, lo in (("n_theta", 4), ("n_fourier", 4), ("n_gauss_panel", 2)):
             v = getattr(self, name)
@@ -87,7 +145,34 @@ class FarFieldOptions:
 
 @dataclass(frozen=True, eq=False)
 class SteadyForces:
-    """Steady forces per wave amplitude squared, each (n_cond,), NaN where the condition failed."""
+    """Steady forces per wave amplitude squared, each (n_cond,), NaN where the condition failed.
+
+    Returned by :func:`steady_forces`; conditions are flattened in C order of (speed, heading,
+    wavelength), as in ``engine.farfield.KochinInputs``.
+
+    Parameters
+    ----------
+    added_resistance : numpy.ndarray
+        R̄/ζa², N/m²: positive opposing forward motion (a force toward −x), seed 001 (146).
+    sway_force : numpy.ndarray
+        Ȳ/ζa², N/m²: positive toward +y (starboard); seed 001 (147) gives −Ȳ.
+    yaw_moment : numpy.ndarray
+        N̄/ζa², N·m/m²: positive about +z (bow to starboard), seed 001 (148).
+    method : {'exact', 'nsm'}
+        The diffraction Kochin functions used.
+    motion : {'free', 'fixed'}
+        ``'free'``: with the radiation of the motions; ``'fixed'``: diffraction only.
+    rho : float
+        Water density, kg/m³.
+    g : float
+        Gravity, m/s².
+    L : float
+        Ship length, m (for :meth:`nondim`).
+    B : float
+        Breadth, m (for :meth:`nondim`).
+    notes : tuple of str, default ()
+        Why conditions are NaN (condition indices and reason), and the end treatment used.
+    """
 
     added_resistance: np.ndarray
     """R̄/ζa², N/m²: positive opposing forward motion (a force toward −x), seed 001 (146)."""
@@ -105,7 +190,23 @@ class SteadyForces:
     """Why conditions are NaN (condition indices and reason), and the end treatment used."""
 
     def nondim(self, name: str) -> np.ndarray:
-        """Seed 001 (243): "R'" = R̄/(ρgζa² B²/L), "Y'" = Ȳ/(ρgζa² B²/L), "N'" = N̄/(ρgζa² L B)."""
+        """The non-dimensional form of one steady force, seed 001 (243).
+
+        Parameters
+        ----------
+        name : {"R'", "Y'", "N'"}
+            "R'" = R̄/(ρgζa² B²/L), "Y'" = Ȳ/(ρgζa² B²/L), "N'" = N̄/(ρgζa² L B).
+
+        Returns
+        -------
+        numpy.ndarray
+            (n_cond,) non-dimensional values.
+
+        Raises
+        ------
+        engine.InputError
+            If ``name`` is not one of the three.
+        """
         return nondimensional(self, name)
 
 
@@ -697,14 +798,49 @@ def steady_forces(inputs: KochinInputs, method: str = "exact", motion: str = "fr
                   options: FarFieldOptions | None = None) -> SteadyForces:
     """Added resistance, steady sway force and yaw moment, seed 001 (146)-(148), for every condition.
 
-    ``method`` "exact" or "nsm" picks the diffraction Kochin functions (and the free body's motions);
-    ``motion`` "free" superposes the radiation with the motions (138), "fixed" keeps the diffraction only.
-    All four combinations are computed on the first call and cached on ``inputs``.
-    ω < 0 (Note 1 region III) is computed as the same flow at |ω| (conjugated strengths, heading β + π);
-    conditions that failed upstream, have ω = 0 or |τ| = 1/4 exactly are NaN. By default
-    (``end_treatment="auto"``) a condition with an open end (Q or M ≠ 0 at an end station) is computed
-    with the cut-off instead of seed 001's tails, which do not converge there (docs/farfield.md, Open ends).
-    Each condition's value is independent of the other conditions in ``inputs``.
+    Parameters
+    ----------
+    inputs : KochinInputs
+        The strip run's sectional source strengths and conditions (``StripResult.kochin_inputs``).
+    method : {'exact', 'nsm'}, default 'exact'
+        Picks the diffraction Kochin functions (and the free body's motions).
+    motion : {'free', 'fixed'}, default 'free'
+        ``'free'`` superposes the radiation with the motions (138); ``'fixed'`` keeps the diffraction
+        only.
+    rho : float, optional
+        Water density, kg/m³ (None: ``engine.constants.RHO``).
+    options : FarFieldOptions, optional
+        Numerical settings of the k-integrals (None: the defaults).
+
+    Returns
+    -------
+    SteadyForces
+        R̄, Ȳ, N̄ per ζa², each (n_cond,), with the notes on NaN conditions and the end treatment.
+
+    Raises
+    ------
+    engine.InputError
+        For an unknown ``method`` or ``motion``, invalid ``options`` or a ``rho`` that is not > 0.
+
+    Notes
+    -----
+    All four (method, motion) combinations are computed on the first call and cached on ``inputs``
+    (per options); the cache does not change what later calls return. ω < 0 (seed 001 Note 1 region
+    III) is computed as the same flow at |ω| (conjugated strengths, heading β + π); conditions that
+    failed upstream, have ω = 0 or |τ| = 1/4 exactly are NaN. By default (``end_treatment="auto"``) a
+    condition with an open end (Q or M ≠ 0 at an end station) is computed with the cut-off instead of
+    seed 001's tails, which do not converge there (docs/farfield.md, "Open ends"). Each condition's value
+    is independent of the other conditions in ``inputs`` (docs/farfield.md, "Batch independence").
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> from seasheet.engine.farfield import steady_forces
+    >>> hull = engine.example_hull("modified-wigley").with_sections(20)
+    >>> run = engine.solve_strip(hull, engine.Conditions(froude=0.15, headings_deg=180, wavelength_ratios=1.0),
+    ...                          engine.StripOptions(n_panels=10))
+    >>> steady_forces(run.kochin_inputs, "exact", "free", rho=run.rho).added_resistance.shape
+    (1,)
     """
     check_choice(method, motion)
     return steady_forces_all(inputs, rho, options)[(method, motion)]

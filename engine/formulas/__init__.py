@@ -53,14 +53,62 @@ EXTRAPOLATIONS = ("seed", "hold")
 def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="seed") -> FormulaResult:
     """Evaluate seed 000's closed forms and the derived pieces for ``particulars`` over ``conditions``.
 
-    ``particulars`` may also be an ``engine.Hull`` (its particulars and ρ are used).
-    ``extrapolation``: outside the fitted ranges (2π/(KL) and λ/L in 0.5-1.5) ``"seed"`` evaluates the
-    corrections (2.9), (2.10), (3.11), (4.12) as printed; ``"hold"`` holds them at the nearer end of
-    their range, which keeps the long-wave limits (heave RAO → 1) that the printed polynomials lose
-    (docs/formulas.md section 8). Both warn outside the ranges.
-    Returns a :class:`FormulaResult` (SI, engine convention, about G). Impossible inputs raise
-    :class:`engine.InputError`; inputs outside a formula's fitted range warn with
-    :class:`engine.RangeWarning` and are listed in ``.notes``.
+    Every point of the (n_speed, n_heading, n_wavelength) grid is evaluated at once (numpy, no loop
+    over points).
+
+    Parameters
+    ----------
+    particulars : Particulars or Hull
+        L, B, d, Cb, Cw, xf and the mass properties; an ``engine.Hull`` gives its particulars and its ρ.
+    conditions : Conditions
+        Speeds × headings × wavelengths.
+    rho : float, optional
+        Water density, kg/m³ (None: the hull's when ``particulars`` is a Hull, else
+        ``engine.constants.RHO``).
+    g : float, optional
+        Gravity, m/s² (None: ``engine.constants.G``).
+    extrapolation : {'seed', 'hold'}, default 'seed'
+        Outside the fitted ranges (2π/(KL) and λ/L in 0.5-1.5) ``'seed'`` evaluates the corrections
+        (2.9), (2.10), (3.11), (4.12) as printed; ``'hold'`` holds them at the nearer end of their
+        range, which keeps the long-wave limits (heave RAO → 1) that the printed polynomials lose
+        (docs/formulas.md section 8). Both warn outside the ranges.
+
+    Returns
+    -------
+    FormulaResult
+        A33, A55, B33, B55, E3S, E5S, the Froude-Krylov forces, restoring, the formula RAO and the
+        empirical added resistance, SI, engine convention (seed 001 axes), about G, each with leading
+        dimensions ``conditions.shape``.
+
+    Raises
+    ------
+    engine.InputError
+        Impossible inputs, every problem named: invalid particulars, ``conditions`` that is not an
+        ``engine.Conditions``, an unknown ``extrapolation``, ``rho`` or ``g`` not finite and > 0.
+
+    Warns
+    -----
+    engine.RangeWarning
+        Inputs outside a formula's fitted range; each is also listed in the result's ``notes``.
+
+    Notes
+    -----
+    Seed 000 (Matsui, Shinomoto & Sugimoto): radiation (2.x, 3.x), scattering (4.x). Its frame (x from
+    G, y port, z up, phase at G) is converted to the engine's at the edge (``result.CONVENTION``;
+    docs/formulas.md). Forward speed enters only through the encounter frequency (seed 000's low-Froude
+    assumption, noted in the result).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from seasheet import engine
+    >>> hull = engine.example_hull("modified-wigley")
+    >>> cond = engine.Conditions(froude=0.15, headings_deg=135, wavelength_ratios=[0.8, 1.2])
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", engine.RangeWarning)  # λ/L 0.8: 2π/(KL) below the fitted range
+    ...     form = engine.solve_formulas(hull, cond)
+    >>> form.A33.shape
+    (1, 1, 2)
     """
     if not hasattr(particulars, "validate") and hasattr(particulars, "particulars"):
         # a Hull: its particulars, and its water unless rho is given

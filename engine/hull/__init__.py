@@ -21,10 +21,61 @@ __all__ = ["Hull", "Hydrostatics", "Project", "wigley_hull", "box_hull", "exampl
 
 def wigley_hull(L, B, d, c2=0.2, alpha=1.0, n_sections=60, KG=None, LCG=0.0, kxx=None, kyy=None,
                 kzz=None, rho=1025.0, *, OG=None, GM=None, name=None) -> Hull:
-    """The Wigley family η = (1−ζ²)(1−ξ²)(1+c2 ξ²) + α ζ²(1−ζ⁸)(1−ξ²)⁴ (seed 001 (244) at c2 = 0.2, α = 1).
+    """A hull of the Wigley family, analytic sections on the exact contour.
 
+    Parameters
+    ----------
+    L : float
+        Length, m.
+    B : float
+        Breadth at the waterline, m.
+    d : float
+        Draught, m.
+    c2 : float, default 0.2
+        Coefficient of the ξ² term of the waterlines.
+    alpha : float, default 1.0
+        Weight of the modification term (0: the classic Wigley hull).
+    n_sections : int, default 60
+        Section intervals along the length (even: Simpson's rule).
+    KG : float, optional
+        Height of G above the keel, m.
+    LCG : float, default 0.0
+        Longitudinal position of G from midship, m, positive forward.
+    kxx, kyy, kzz : float, optional
+        Roll, pitch and yaw radii of gyration about G, m (defaults k_xx = 0.35 B, k_yy = k_zz = 0.25 L).
+    rho : float, default 1025.0
+        Water density, kg/m³.
+    OG : float, optional
+        Depth of G below the waterline, m (an extension over API.md).
+    GM : float, optional
+        Transverse metacentric height, m (an extension over API.md). Give at most one of KG, OG, GM;
+        with none, GM = 0.05 B is assumed (and noted).
+    name : str, optional
+        The hull's name (default ``"modified Wigley"`` at c2 = 0.2, α = 1, else one naming c2 and α).
+
+    Returns
+    -------
+    Hull
+        With its defaults recorded in ``notes``.
+
+    Raises
+    ------
+    engine.InputError
+        Naming every invalid dimension, shape parameter (c2, α in [-0.5, 2], η ≥ 0) or mass property
+        (two of KG, OG, GM that disagree name both).
+
+    Notes
+    -----
+    η = (1−ζ²)(1−ξ²)(1+c2 ξ²) + α ζ²(1−ζ⁸)(1−ξ²)⁴ with ξ = 2x/L, ζ = z/d, half-breadth y = (B/2) η:
+    seed 001 (244) at c2 = 0.2, α = 1 (the modified Wigley), the classic Wigley at c2 = 0, α = 0.
     Defaults (API.md): k_yy = k_zz = 0.25 L, k_xx = 0.35 B, and GM = 0.05 B when none of KG, OG, GM
-    is given (``OG`` and ``GM`` are extensions: give at most one of the three).
+    is given.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.wigley_hull(2.0, 0.3, 0.125, OG=0.0404).n_sections
+    60
     """
     shape = WigleyShape(L, B, d, c2=c2, alpha=alpha)
     if name is None:
@@ -35,7 +86,49 @@ def wigley_hull(L, B, d, c2=0.2, alpha=1.0, n_sections=60, KG=None, LCG=0.0, kxx
 
 def box_hull(L, B, d, n_sections=40, KG=None, LCG=0.0, kxx=None, kyy=None, kzz=None, rho=1025.0, *,
              OG=None, GM=None, name="box") -> Hull:
-    """A rectangular barge L × B × d (sections only: the end walls are not sections, THEORY.md trap 9)."""
+    """A rectangular barge L × B × d.
+
+    Parameters
+    ----------
+    L : float
+        Length, m.
+    B : float
+        Breadth, m.
+    d : float
+        Draught, m.
+    n_sections : int, default 40
+        Section intervals along the length (even: Simpson's rule).
+    KG : float, optional
+        Height of G above the keel, m.
+    LCG : float, default 0.0
+        Longitudinal position of G from midship, m, positive forward.
+    kxx, kyy, kzz : float, optional
+        Roll, pitch and yaw radii of gyration about G, m (defaults k_xx = 0.35 B, k_yy = k_zz = 0.25 L).
+    rho : float, default 1025.0
+        Water density, kg/m³.
+    OG : float, optional
+        Depth of G below the waterline, m (an extension over API.md).
+    GM : float, optional
+        Transverse metacentric height, m (an extension over API.md). Give at most one of KG, OG, GM;
+        with none, GM = 0.05 B is assumed (and noted).
+    name : str, default "box"
+        The hull's name.
+
+    Returns
+    -------
+    Hull
+        With a note that the end walls are not strip sections.
+
+    Raises
+    ------
+    engine.InputError
+        Naming every invalid dimension or mass property.
+
+    Notes
+    -----
+    Sections only: the end walls are not sections (THEORY.md trap 9), so their forces are not in the
+    strip sums unless ``StripOptions(end_terms=...)`` adds the end terms (docs/strip.md, "Ends").
+    """
     return Hull(BoxShape(L, B, d), name=name, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy,
                 kzz=kzz, n_sections=n_sections,
                 notes=["box: the end walls are not strip sections; their forces are not in strip results"])
@@ -64,7 +157,19 @@ _EXAMPLES = {"modified-wigley": _modified_wigley, "box": _box, "s175": _s175}
 
 
 def example_hulls() -> list[str]:
-    """Names accepted by :func:`example_hull`."""
+    """Names accepted by :func:`example_hull`.
+
+    Returns
+    -------
+    list of str
+        ``["modified-wigley", "box", "s175"]``.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.example_hulls()
+    ['modified-wigley', 'box', 's175']
+    """
     return list(_EXAMPLES)
 
 
@@ -72,10 +177,31 @@ _BUILT: dict[str, Hull] = {}  # name -> the example, built once (Hulls are immut
 
 
 def example_hull(name: str = "modified-wigley") -> Hull:
-    """An example hull: ``modified-wigley`` (seed 001 Fig. 5), ``box``, ``s175`` (ITTC S-175 offsets).
+    """An example hull, built once per process.
 
-    Built once per process and shared (a Hull is immutable), so its panels and the 2D solver's
-    per-PanelSet parts are reused by every run on it, and the S-175 file is read once.
+    Parameters
+    ----------
+    name : {'modified-wigley', 'box', 's175'}, default 'modified-wigley'
+        ``modified-wigley``: seed 001 Fig. 5 (L 2 m, B 0.3 m, d 0.125 m, OG 0.0404 m, fresh water,
+        60 sections); ``box``: a 10 m × 2 m × 0.5 m barge with GM 0.5 m (closed-form hydrostatics);
+        ``s175``: the ITTC S-175 offsets in resources/ at its design draught 9.5 m.
+
+    Returns
+    -------
+    Hull
+        Shared between calls (a Hull is immutable), so its panels and the 2D solver's per-PanelSet
+        parts are reused by every run on it, and the S-175 file is read once.
+
+    Raises
+    ------
+    engine.InputError
+        If ``name`` is not one of :func:`example_hulls`.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.example_hull("modified-wigley").name
+    'modified-wigley'
     """
     try:
         make = _EXAMPLES[name]
@@ -107,13 +233,62 @@ def load_hull(path, *, draft=None, KG=None, LCG=None, kxx=None, kyy=None, kzz=No
               section_spacing=None, name=None) -> Hull:
     """A hull from a project file (.json) or an offsets table (.csv, .xlsx).
 
-    Offsets: z above base, cut at ``draft`` (or the file's ``T=`` header); ``L`` from the keyword or the
-    header's ``Lpp=``; ``x_positive`` ``"forward"``/``"aft"``, ``x_origin`` ``"midship"``/``"ap"``/``"fp"``
-    (the S-175 file needs ``x_positive="aft"``). Keywords supply what the file lacks; for a project file
-    they replace the stored values, and each replaced value is named in the hull's ``notes`` (as are a
-    ``draft`` or ``L`` that differ from an offsets file's header). Offsets hulls default to ``n_sections=40``,
-    uniform. Extensions over API.md:
-    ``OG``, ``GM``, ``L``, ``n_sections``, ``section_spacing``, ``name``.
+    Keywords supply what the file lacks; for a project file they replace the stored values, and each
+    replaced value is named in the hull's ``notes`` (as are a ``draft`` or ``L`` that differ from an
+    offsets file's header).
+
+    Parameters
+    ----------
+    path : str or path-like
+        A project file (``.json``) or an offsets table (``.csv``, ``.xlsx``; layouts in docs/hulls.md).
+    draft : float, optional
+        Draught, m, at which the offsets are cut (default: the file's ``T=`` header). Offsets only.
+    KG, LCG, kxx, kyy, kzz : float, optional
+        Mass properties, m: height of G above the keel, G from midship (positive forward), radii of
+        gyration about G. Missing ones take the :class:`Hull` defaults (noted).
+    rho : float, optional
+        Water density, kg/m³.
+    x_positive : {'forward', 'aft'}, default 'forward'
+        Direction of the table's x (the S-175 file needs ``"aft"``). Offsets only.
+    x_origin : {'midship', 'ap', 'fp'}, default 'midship'
+        Origin of the table's x: midship, or a perpendicular. Offsets only.
+    OG, GM : float, optional
+        Depth of G below the waterline or the transverse metacentric height, m, instead of KG (give at
+        most one of the three).
+    L : float, optional
+        Length between perpendiculars, m (default: the header's ``Lpp=``, else the stations' extent,
+        noted). Offsets only.
+    n_sections : int, optional
+        Section intervals along the length (offsets default 40; a project keeps its own).
+    section_spacing : {'uniform', 'cosine'}, optional
+        Station spacing (offsets default ``'uniform'``; a project keeps its own).
+    name : str, optional
+        The hull's name (offsets default: the file's stem).
+
+    Returns
+    -------
+    Hull
+        With the file, the defaults used and any overrides recorded in ``notes``.
+
+    Raises
+    ------
+    engine.InputError
+        For a missing, unreadable or corrupt file, an unknown suffix or layout, invalid offsets
+        (every problem of the table named) or invalid keywords.
+
+    Notes
+    -----
+    Offsets give z above the base line, cut at ``draft``; the hull is then in seed 001's axes (x
+    forward from midship, z down from the waterline). Extensions over API.md: ``OG``, ``GM``, ``L``,
+    ``n_sections``, ``section_spacing``, ``name``.
+
+    Examples
+    --------
+    >>> from importlib.resources import files
+    >>> from seasheet import engine
+    >>> csv = files("seasheet.resources") / "s175_offsets.csv"  # its header gives Lpp= and T=
+    >>> engine.load_hull(csv, x_positive="aft", KG=9.55).n_sections
+    40
     """
     from pathlib import Path
 

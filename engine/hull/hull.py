@@ -42,10 +42,50 @@ class Hull:
     :func:`engine.hull_from_particulars` or :func:`engine.example_hull`. Immutable: ``with_sections``
     and ``with_mass`` return new hulls.
 
-    Mass properties: give at most one of KG, OG, GM (two that disagree are an error naming both);
-    when none is given GM = 0.05 B is assumed. Missing radii of gyration default to k_xx = 0.35 B,
-    k_yy = k_zz = 0.25 L, a missing LCG to LCB (level trim). Every default is recorded in ``notes``,
-    and so are a negative GM or GM_L and an LCG more than 0.1 % of L off LCB (level trim assumed).
+    Parameters
+    ----------
+    shape : object
+        The geometry: an analytic, box, offsets or particulars shape of ``engine.hull``.
+    name : str, default "hull"
+        The hull's name, as reports and plots show it.
+    rho : float, optional
+        Water density, kg/m³, > 0 and ≤ 1e4 (None: ``engine.constants.RHO``).
+    KG : float, optional
+        Height of G above the keel, m.
+    OG : float, optional
+        Depth of G below the waterline, m.
+    GM : float, optional
+        Transverse metacentric height, m.
+    LCG : float, optional
+        Longitudinal position of G from midship, m, positive forward, within ±L/2 (None: LCB).
+    kxx, kyy, kzz : float, optional
+        Roll, pitch and yaw radii of gyration about G, m, > 0.
+    n_sections : int, default 60
+        Section intervals along the length: even (Simpson's rule), from 2 to 2000.
+    section_spacing : {'uniform', 'cosine'}, default 'uniform'
+        Station spacing along the length (``'cosine'``: finer at the ends).
+    notes : iterable of str, default ()
+        Notes to keep with the hull, before the ones it adds itself.
+
+    Raises
+    ------
+    engine.InputError
+        Naming every invalid value; two of KG, OG, GM that disagree are one problem naming both.
+
+    Notes
+    -----
+    Mass properties: give at most one of KG, OG, GM; when none is given GM = 0.05 B is assumed.
+    Missing radii of gyration default to k_xx = 0.35 B, k_yy = k_zz = 0.25 L, a missing LCG to LCB
+    (level trim). Every default is recorded in ``notes``, and so are a negative GM or GM_L and an LCG
+    more than 0.1 % of L off LCB (level trim assumed). Axes are seed 001's: x forward from midship,
+    z down from the waterline.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> hull = engine.example_hull("box")
+    >>> hull.with_sections(20).n_sections, hull.n_sections
+    (20, 40)
     """
 
     def __init__(self, shape, *, name="hull", rho=None, KG=None, OG=None, GM=None, LCG=None, kxx=None,
@@ -133,7 +173,13 @@ class Hull:
         return self._rho * self._geo["volume"]
 
     def mass_properties(self) -> dict[str, float]:
-        """KG, OG, GM, GML, LCG, kxx, kyy, kzz (m)."""
+        """The resolved mass properties, defaults included.
+
+        Returns
+        -------
+        dict of str to float
+            ``KG``, ``OG``, ``GM``, ``GML``, ``LCG``, ``kxx``, ``kyy``, ``kzz``, all in m (a copy).
+        """
         return dict(self._mass_props)
 
     # --- derived records ------------------------------------------------------------------------
@@ -146,7 +192,14 @@ class Hull:
                            GML=m["GML"], kxx=m["kxx"], kyy=m["kyy"], kzz=m["kzz"])
 
     def hydrostatics(self) -> Hydrostatics:
-        """Hydrostatics of the hull at its draught with its mass properties (a frozen record)."""
+        """Hydrostatics of the hull at its draught with its mass properties.
+
+        Returns
+        -------
+        Hydrostatics
+            A frozen record: volume, areas, centres, metacentric radii, form coefficients, mass and the
+            position of G (units in ``engine.field_info(engine.Hydrostatics)``).
+        """
         m = self._mass_props
         return Hydrostatics(**self._geo, rho=self._rho, mass=self.mass, KG=m["KG"], OG=m["OG"],
                             LCG=m["LCG"], GM=m["GM"], GML=m["GML"])
@@ -160,6 +213,26 @@ class Hull:
     def panels(self, n_panels: int = 30, spacing: str = "uniform") -> PanelSet:
         """Sections × panels for the 2D solver at :attr:`x_sections`.
 
+        Parameters
+        ----------
+        n_panels : int, default 30
+            Panels per half section, keel to waterline, from 4 to 400.
+        spacing : {'uniform', 'cosine'}, default 'uniform'
+            Node spacing along each section's arc length.
+
+        Returns
+        -------
+        engine.geometry.PanelSet
+            Read-only arrays ``x`` (n_sections+1,), ``y``, ``z`` (n_sections+1, n_panels+1) in m,
+            ``nx`` (n_sections+1, n_panels) and ``degenerate`` (n_sections+1,).
+
+        Raises
+        ------
+        engine.InputError
+            If ``n_panels`` or ``spacing`` is invalid.
+
+        Notes
+        -----
         Nodes keel → waterline at ``uniform`` or ``cosine`` fractions of each section's arc length
         (analytic hulls: on the exact contour, every node on the surface; the box: the bilge corner is a
         node). n_x at the panel midpoints: analytic ∇F/|∇F| (seed 001 (246)) for the Wigley and the
@@ -185,11 +258,47 @@ class Hull:
         return self._panel_sets[key]
 
     def with_sections(self, n: int, spacing: str = "uniform") -> Hull:
-        """The same hull with ``n`` section intervals spaced ``uniform`` or ``cosine`` (finer at the ends)."""
+        """The same hull with another section discretisation.
+
+        Parameters
+        ----------
+        n : int
+            Section intervals along the length: even (Simpson's rule), from 2 to 2000.
+        spacing : {'uniform', 'cosine'}, default 'uniform'
+            Station spacing (``'cosine'``: finer at the ends).
+
+        Returns
+        -------
+        Hull
+            A new hull; the geometry and mass properties are those of this one.
+
+        Raises
+        ------
+        engine.InputError
+            If ``n`` or ``spacing`` is invalid.
+        """
         return self._copy(n_sections=n, section_spacing=spacing)
 
     def with_mass(self, **mass) -> Hull:
-        """The same hull with other mass properties (KG | OG | GM, LCG, kxx, kyy, kzz) or ``rho``."""
+        """The same hull with other mass properties or density.
+
+        Parameters
+        ----------
+        **mass : float
+            Any of ``KG`` | ``OG`` | ``GM`` (one of the three, m), ``LCG``, ``kxx``, ``kyy``, ``kzz`` (m)
+            and ``rho`` (kg/m³); the others keep this hull's values.
+
+        Returns
+        -------
+        Hull
+            A new hull; the "… not given" notes of the keys given are dropped, the design notes
+            (negative GM, trim) recomputed.
+
+        Raises
+        ------
+        engine.InputError
+            Naming every invalid value.
+        """
         kw = {"KG": self._mass_props["KG"], "LCG": self._mass_props["LCG"], "kxx": self._mass_props["kxx"],
               "kyy": self._mass_props["kyy"], "kzz": self._mass_props["kzz"]}
         if any(k in mass for k in ("KG", "OG", "GM")):
@@ -222,7 +331,14 @@ class Hull:
         return h
 
     def to_dict(self) -> dict:
-        """Geometry, density, mass properties and discretisation (the project file's ``hull``)."""
+        """The hull as the JSON-ready dict of a project file's ``hull`` entry.
+
+        Returns
+        -------
+        dict
+            ``name``, ``shape`` (its ``kind`` and parameters), ``rho`` (kg/m³), ``mass`` (``KG``,
+            ``LCG``, ``kxx``, ``kyy``, ``kzz`` in m), ``n_sections`` and ``section_spacing``.
+        """
         m = self._mass_props
         return {"name": self._name, "shape": self._shape.to_dict(), "rho": self._rho,
                 "mass": {k: m[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz")},

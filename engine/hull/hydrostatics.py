@@ -15,8 +15,61 @@ from ..model import _f
 
 @dataclass(frozen=True)
 class Hydrostatics:
-    """Hydrostatics at the design waterline (SI; x from midship + forward; ``engine.field_info`` gives
-    each field's unit and description)."""
+    """Hydrostatics at the design waterline (SI; x from midship + forward).
+
+    A frozen record returned by ``Hull.hydrostatics()``; ``engine.field_info(engine.Hydrostatics)``
+    gives each field's unit and description.
+
+    Parameters
+    ----------
+    L, B, d : float
+        Length between perpendiculars, maximum waterline breadth, draught at midship, m.
+    volume : float
+        Displaced volume ∇, m³.
+    waterplane_area : float
+        Waterplane area A_W, m².
+    midship_area : float
+        Submerged midship-section area A_M, m².
+    lcb, lcf : float
+        Longitudinal centres of buoyancy and of flotation from midship, m, + forward.
+    ob : float
+        Depth of the centre of buoyancy below the waterline, m (seed 001 (247) OB).
+    kb : float
+        Height of the centre of buoyancy above the keel (d − OB), m.
+    bm : float
+        Transverse metacentric radius I_T/∇, m.
+    bml : float
+        Longitudinal metacentric radius I_L/∇ (I_L about the centre of flotation), m.
+    i_t : float
+        Waterplane second moment about the centre line, m⁴.
+    i_l : float
+        Waterplane second moment about the transverse axis through the centre of flotation, m⁴.
+    Cb, Cw, Cm, Cp : float
+        Block ∇/(L B d), waterplane A_W/(L B), midship A_M/(B d) and prismatic ∇/(A_M L) coefficients, -.
+    rho : float
+        Water density, kg/m³.
+    mass : float
+        Displacement mass ρ∇, kg.
+    KG : float
+        Height of G above the keel, m.
+    OG : float
+        Depth of G below the waterline, m.
+    LCG : float
+        Longitudinal position of G from midship, m, + forward.
+    GM, GML : float
+        Transverse and longitudinal metacentric heights, m.
+
+    Notes
+    -----
+    KB = d − OB, BM = I_T/∇, BM_L = I_L/∇ with I_L about the centre of flotation; GM = KB + BM − KG,
+    GM_L = KB + BM_L − KG.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> round(engine.example_hull("box").hydrostatics().volume, 6)  # 10 m × 2 m × 0.5 m
+    10.0
+    """
 
     L: float = _f("m", "Length between perpendiculars")
     B: float = _f("m", "Maximum waterline breadth")

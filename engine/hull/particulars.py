@@ -178,11 +178,44 @@ def shape_from_particulars_dict(d: dict) -> ParticularsShape:
 
 def hull_from_particulars(particulars: Particulars, n_sections: int = 40, section_spacing: str = "uniform",
                           rho=None, name: str = "from particulars"):
-    """A hull synthesised from ``particulars`` (L, B, d, Cb, Cw, xf, LCG; mass properties as given).
+    """A hull synthesised from its particulars alone (L, B, d, Cb, Cw, xf, LCG; mass properties as given).
 
+    Parameters
+    ----------
+    particulars : Particulars
+        The principal particulars and mass properties.
+    n_sections : int, default 40
+        Section intervals along the length (even: Simpson's rule).
+    section_spacing : {'uniform', 'cosine'}, default 'uniform'
+        Station spacing along the length.
+    rho : float, optional
+        Water density, kg/m³ (None: ``engine.constants.RHO``).
+    name : str, default "from particulars"
+        The hull's name.
+
+    Returns
+    -------
+    Hull
+        On a synthesised shape with the given L, B, d, Cb, Cw, Cm and LCF; its defaults in ``notes``.
+
+    Raises
+    ------
+    engine.InputError
+        If ``particulars`` is not an ``engine.Particulars`` or does not validate.
+
+    Notes
+    -----
     LCF = xf + LCG. The vertical position of G is taken from KG if finite, else OG, else GM (a
     Particulars record carries all three; GM then changes with the synthesised BM, noted). Missing radii
-    of gyration and GM take the :class:`engine.Hull` defaults (recorded in ``notes``).
+    of gyration and GM take the :class:`engine.Hull` defaults (recorded in ``notes``). How the shape
+    is synthesised is described in docs/hulls.md.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> p = engine.Particulars(L=175.0, B=25.4, d=9.5, Cb=0.572, Cw=0.706, KG=9.55)
+    >>> round(engine.hull_from_particulars(p).particulars.Cb, 3)
+    0.572
     """
     from .hull import Hull
 

@@ -32,7 +32,23 @@ SCHEMA_VERSION = 1
 
 @dataclass(frozen=True, eq=False)
 class Project:
-    """A whole session: the hull, the sweep of conditions and the strip options."""
+    """A whole session: the hull, the sweep of conditions and the strip options.
+
+    What :func:`save_project` writes and :func:`load_project` reads (layout in this module's docstring).
+
+    Parameters
+    ----------
+    hull : Hull
+        The :class:`engine.Hull`.
+    conditions : Conditions, default Conditions()
+        Speeds × headings × wavelengths.
+    options : StripOptions, default StripOptions()
+        Numerical options of the strip run.
+    name : str, default ""
+        A title for the session.
+    notes : str, default ""
+        Free text kept with the project.
+    """
 
     hull: object
     """The :class:`engine.Hull`."""
@@ -58,7 +74,40 @@ class Project:
 
 
 def save_project(hull_or_project, path) -> Path:
-    """Write a project (or a bare hull, with default conditions and options) atomically; return the path."""
+    """Write a project file atomically.
+
+    Parameters
+    ----------
+    hull_or_project : Hull or Project
+        A whole :class:`Project`, or a bare hull (saved with default conditions and options).
+    path : str or path-like
+        The file to write (``.json`` by convention); an existing file is replaced.
+
+    Returns
+    -------
+    pathlib.Path
+        The path written.
+
+    Raises
+    ------
+    engine.InputError
+        If ``hull_or_project`` is neither a Hull nor a Project, or holds values JSON cannot store
+        (non-finite numbers).
+    OSError
+        If the folder cannot be written; the previous file, if any, is then left intact.
+
+    Notes
+    -----
+    A temporary file in the same folder is written, flushed and fsynced, then moved over ``path`` with
+    ``os.replace``, so a failed save never leaves a partial file. The file records the schema version
+    and the program version that saved it.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> engine.save_project(engine.example_hull("box"), tmp_path / "box.json").name  # tmp_path: a folder
+    'box.json'
+    """
     from .hull import Hull
 
     if isinstance(hull_or_project, Hull):
@@ -102,7 +151,31 @@ def save_project(hull_or_project, path) -> Path:
 
 
 def load_project(path) -> Project:
-    """Read a project file; any defect raises :class:`engine.InputError` naming what is wrong."""
+    """Read a project file.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file written by :func:`save_project` (schema 1).
+
+    Returns
+    -------
+    Project
+        The hull, conditions, options, name and notes it holds.
+
+    Raises
+    ------
+    engine.InputError
+        For any defect, naming what is wrong: an unreadable, non-UTF-8, corrupt or truncated file, a
+        wrong format or future schema version, a missing or invalid field. Nothing is changed.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> path = engine.save_project(engine.example_hull("box"), tmp_path / "box.json")
+    >>> engine.load_project(path).hull.name
+    'box'
+    """
     path = Path(path)
     try:
         raw = path.read_bytes()

@@ -193,5 +193,5 @@ def test_docs_show_the_one_table():
     # docs/results.md shows engine.variables' table as `python3 -m seasheet.engine.variables` prints it
     from pathlib import Path
 
-    doc = (Path(__file__).resolve().parents[1] / "docs" / "results.md").read_text(encoding="utf-8")
+    doc = (Path(__file__).resolve().parents[1] / "docs/results.md").read_text(encoding="utf-8")
     assert variables.markdown_table() in doc

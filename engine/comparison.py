@@ -165,13 +165,53 @@ def plain_scale(name, *, L, B, rho, g, k0):
 
 def compare(hull, conditions, strip=None, formulas=None, *, method="exact", ar_method="liu2020",
             options=None, rho=None, g=None) -> Comparison:
-    """Formula vs strip for ``hull`` over ``conditions``.
+    """Formula vs strip for ``hull`` over ``conditions``: every quantity from both sides with the deviation.
 
-    ``strip``/``formulas``: results already computed for the same hull and conditions (else solved
-    here). ``method``: the strip exciting-force method ("exact", "nsm", "stf"); ``ar_method``: the
-    formula side's empirical added resistance ("stawave2", "liu2020") against the strip's free-body
-    added resistance of ``method`` (EXACT or NSM). RangeWarnings of the formula side are collected in
-    ``notes`` (not re-raised), so a comparison outside the fitted ranges still completes.
+    Parameters
+    ----------
+    hull : engine.Hull or engine.Particulars
+        The hull; bare particulars get a synthesised hull for the strip side (engine.hull_from_particulars).
+    conditions : engine.Conditions
+        Speeds × headings × wavelengths.
+    strip, formulas : StripResult, FormulaResult, optional
+        Results already computed for the same hull and conditions; solved here when None.
+    method : {"exact", "nsm", "stf"}
+        The strip exciting-force method (the added resistance: EXACT for STF, which has none of its own).
+    ar_method : {"stawave2", "liu2020"}
+        The formula side's empirical added resistance, against the strip's free-body one.
+    options : engine.StripOptions, optional
+        For the strip run made here.
+    rho, g : float, optional
+        Water density (kg/m³) and gravity (m/s²); None means the hull's and engine.constants'.
+
+    Returns
+    -------
+    Comparison
+        ``quantities[name]`` for A33, A55, B33, B55, E3S, E5S, E3FK, E5FK, E3S_beam, rao_heave, rao_pitch,
+        added_resistance: SI values of both sides and seed 000's non-dimensional forms.
+
+    Raises
+    ------
+    engine.InputError
+        A hull of the wrong type, or a strip result on another grid.
+
+    Notes
+    -----
+    RangeWarnings of the formula side are collected in ``notes`` (not re-raised), so a comparison outside
+    the fitted ranges still completes. The strip scattering force is exciting − Froude-Krylov
+    (seed 001 (69)); the non-dimensional forms are engine.variables' (seed 000 Figs. 2.5, 3.4, 4.1, 4.2).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from seasheet import engine
+    >>> hull = engine.example_hull("modified-wigley").with_sections(20)
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", engine.RangeWarning)
+    ...     cmp = engine.compare(hull, engine.Conditions(froude=0.2, headings_deg=180, wavelength_ratios=1.0),
+    ...                          options=engine.StripOptions(n_panels=10))
+    >>> cmp["A33"].strip.shape
+    (1, 1, 1)
     """
     from . import solve_formulas  # lazy: engine's public map
     from .model import Particulars

@@ -173,7 +173,19 @@ def write_netcdf(ds, path) -> None:
 
 
 def read_netcdf(path):
-    """Read a result dataset written by :func:`write_netcdf` (or any NetCDF file), complex values joined."""
+    """Read a result dataset from a NetCDF file, complex values joined.
+
+    Parameters
+    ----------
+    path : str or path-like
+        A file written by a result's ``to_netcdf`` (or any NetCDF-3 file with Capytaine's complex layout).
+
+    Returns
+    -------
+    xarray.Dataset
+        The dataset as ``to_xarray()`` gave it: complex variables complex again, text coordinates as str,
+        the ``notes``, ``failures`` and ``assumptions`` attributes as lists.
+    """
     xr = _xr()
     with xr.open_dataset(path, engine="scipy") as ds:
         out = merge_complex(ds.load())

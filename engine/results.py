@@ -308,9 +308,32 @@ class StripResult:
         return self._kochin_inputs
 
     def steady(self, method="exact", motion="free", options=None) -> SteadyResult:
-        """Added resistance, steady sway force and yaw moment of one (method, motion), with their notes and
-        the conditions they leave NaN (seed 001 (146)-(151)). ``method`` 'exact' or 'nsm'; ``motion``
-        'free' or 'fixed'; ``options`` an engine.FarFieldOptions. Pure: the result does not change."""
+        """Added resistance, steady sway force and yaw moment of one (method, motion), with their notes.
+
+        Parameters
+        ----------
+        method : {"exact", "nsm"}
+            The diffraction Kochin functions and the free body's motions of that method.
+        motion : {"free", "fixed"}
+            The ship moving with its RAOs, or restrained.
+        options : engine.FarFieldOptions, optional
+            The far field's numerical choices (end treatment, cut-off); the defaults when None.
+
+        Returns
+        -------
+        SteadyResult
+            The three forces per ζa² on the grid, the far field's notes, and the conditions they leave NaN.
+
+        Raises
+        ------
+        engine.InputError
+            A method, motion or options value outside those allowed.
+
+        Notes
+        -----
+        Seed 001 (146)-(151), through the pure function engine.farfield.steady_forces, which caches once on
+        the far-field inputs. The result itself does not change.
+        """
         from .farfield import FarFieldOptions, steady_forces
 
         self._method(method, STEADY_METHODS)
@@ -378,14 +401,37 @@ class StripResult:
         return _unit(name, dof, dof)
 
     def to_xarray(self, steady: bool = True, options=None):
-        """The labelled dataset (xarray.Dataset) of this result, in Capytaine's manner: :meth:`labelled`
-        as a Dataset.
+        """The labelled dataset of this result, in Capytaine's manner.
 
-        Coordinates ``froude``, ``heading_deg``, ``wavelength_ratio`` (with ``omega``, ``omega_e``),
-        ``influenced_dof``, ``dof``, ``exciting_method`` ('exact', 'nsm', 'stf'), ``motion`` ('free', 'fixed');
-        every variable has ``long_name`` and ``units`` from :mod:`engine.variables`; complex values stay
-        complex. ``steady=True`` adds the steady forces of every (method, motion) (NaN for 'stf', which
-        has none of its own), computed with ``options`` (engine.FarFieldOptions).
+        Parameters
+        ----------
+        steady : bool
+            Add the steady forces of every (method, motion) (NaN for 'stf', which has none of its own).
+        options : engine.FarFieldOptions, optional
+            The far field's options for those steady forces.
+
+        Returns
+        -------
+        xarray.Dataset
+            Coordinates ``froude``, ``heading_deg``, ``wavelength_ratio`` (with ``omega``, ``omega_e``),
+            ``influenced_dof``, ``dof``, ``exciting_method`` ('exact', 'nsm', 'stf'), ``motion``; every
+            variable with ``long_name`` and ``units`` from engine.variables; complex values complex.
+
+        Notes
+        -----
+        Conventions in the ``convention`` attribute (docs/results.md); ``notes`` and ``failures`` attributes
+        list the run's and the steady forces'. :meth:`labelled` gives the same arrays without xarray.
+
+        Examples
+        --------
+        >>> from seasheet import engine
+        >>> hull = engine.example_hull("box")
+        >>> r = engine.solve_strip(hull, engine.Conditions(froude=0.1, headings_deg=180, wavelength_ratios=[1, 2]),
+        ...                        engine.StripOptions(n_panels=8))
+        >>> ds = r.to_xarray()
+        >>> a33 = ds["added_mass"].sel(influenced_dof="heave", dof="heave", wavelength_ratio=2.0)
+        >>> a33.dims, bool(a33.values.item() > 0)
+        (('froude', 'heading_deg'), True)
         """
         return self.labelled(steady, options).to_xarray()
 

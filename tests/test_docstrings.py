@@ -56,6 +56,15 @@ API = {
     "Hull.mass_properties": ("seasheet.engine.hull.hull", "Hull.mass_properties", "function"),
     "Hull.to_dict": ("seasheet.engine.hull.hull", "Hull.to_dict", "function"),
     "Hydrostatics": ("seasheet.engine.hull.hydrostatics", "Hydrostatics", "class"),
+    "solve_strip": ("seasheet.engine.pipeline", "solve_strip", "function"),
+    "iter_strip": ("seasheet.engine.pipeline", "iter_strip", "function"),
+    "StripResult": ("seasheet.engine.results", "StripResult", "class"),
+    "StripResult.to_xarray": ("seasheet.engine.results", "StripResult.to_xarray", "function"),
+    "StripResult.steady": ("seasheet.engine.results", "StripResult.steady", "function"),
+    "concat_results": ("seasheet.engine.results", "concat_results", "function"),
+    "FormulaResult.to_xarray": ("seasheet.engine.formulas.result", "FormulaResult.to_xarray", "function"),
+    "compare": ("seasheet.engine.comparison", "compare", "function"),
+    "read_netcdf": ("seasheet.engine.dataset", "read_netcdf", "function"),
 }
 
 # the names that raise engine.InputError (or another error) on bad input: their docstring says so
@@ -64,18 +73,20 @@ RAISES = {
     "solve_section", "FarFieldOptions.validate", "SteadyForces.nondim", "steady_forces", "solve_formulas",
     "wigley_hull", "box_hull", "example_hull", "load_hull", "hull_from_particulars", "save_project",
     "load_project", "Hull", "Hull.panels", "Hull.with_sections", "Hull.with_mass",
+    "solve_strip", "iter_strip", "concat_results", "StripResult.steady", "compare",
 }
 # where the seed's equations or a convention apply: a Notes section
 NOTES = {
     "Particulars", "RangeWarning", "Cancelled", "Section", "Section.semicircle", "solve_section",
     "FarFieldOptions", "steady_forces", "solve_formulas", "wigley_hull", "box_hull", "load_hull",
     "hull_from_particulars", "save_project", "Hull", "Hull.panels", "Hydrostatics",
+    "iter_strip", "StripResult.steady", "StripResult.to_xarray",
 }
 EXAMPLES = {
     "field_info", "Particulars", "Conditions", "InputError", "Section.from_points", "Section.semicircle",
     "solve_section", "FarFieldOptions", "steady_forces", "solve_formulas", "wigley_hull", "example_hulls",
     "example_hull", "load_hull", "hull_from_particulars", "save_project", "load_project", "Hull",
-    "Hydrostatics",
+    "Hydrostatics", "solve_strip", "StripResult.to_xarray", "compare",
 }
 # the constructor does not take parameters of its own (an exception's message only)
 NO_PARAMETERS = {"RangeWarning", "Cancelled"}

@@ -198,9 +198,20 @@ class FormulaResult:
         return r
 
     def to_xarray(self, added_resistance: bool = True):
-        """The labelled dataset (xarray.Dataset), with the strip result's names (engine.variables):
-        :meth:`labelled` as a Dataset.
+        """The labelled dataset, with the strip result's names (engine.variables).
 
+        Parameters
+        ----------
+        added_resistance : bool
+            Add the empirical added resistance of both methods as ``formula_added_resistance``.
+
+        Returns
+        -------
+        xarray.Dataset
+            :meth:`labelled` as a Dataset.
+
+        Notes
+        -----
         DOFs heave and pitch; ``added_mass``, ``damping`` (influenced_dof, dof) with the couplings A35 = A53,
         B35 = B53 (docs/formulas.md (M4)); ``froude_krylov``, ``scattering``, ``exciting`` (influenced_dof);
         ``rao`` (dof); ``scattering_beam`` (seed 000 (4.15)); ``formula_added_resistance`` (resistance_method

@@ -128,6 +128,11 @@ def load_hull(path, **kw):
     return _guard(_public("load_hull"), "engine.load_hull", str(path), **kw)
 
 
+def hull_from_offsets(**kw):
+    """engine.Hull.from_offsets: a hull from offsets in memory (``sections`` or ``grid``), as load_hull reads them."""
+    return _guard(engine.Hull.from_offsets, "engine.Hull.from_offsets", **kw)
+
+
 def particulars_of(hull) -> dict[str, float]:
     """The hull's particulars as a plain dict (the names of engine.Particulars)."""
     p = hull.particulars

@@ -8,11 +8,7 @@ worker thread (:mod:`gui.worker`) and fill in part by part. Dialogs are injectab
 
 from __future__ import annotations
 
-import csv
 import math
-import os
-import shutil
-import tempfile
 import time
 from pathlib import Path
 
@@ -39,7 +35,7 @@ from PySide6.QtWidgets import (
 from seasheet import engine
 
 from . import bridge, curves, files
-from .models import GridOffsetsModel, OffsetsModel, RecordModel, grid_to_points, parse_float, points_to_grid
+from .models import GridOffsetsModel, OffsetsModel, RecordModel, grid_to_points, points_to_grid
 from .plots import PlotTab, SectionsTab
 from .stacked import combine
 from .widgets import BlockMeter, BodyPlan, CompareTable, ConventionsDialog, HullView, SheetView
@@ -962,34 +958,23 @@ class MainWindow(QMainWindow):
         return self.m_grid.problems() if self.offsets_view == "grid" else self.m_off.problems()
 
     def _offsets_to_hull(self):
-        """Rebuild the hull from the edited offsets through engine.load_hull (a CSV in the S-175 layout)."""
+        """Rebuild the hull from the edited offsets in memory (engine.Hull.from_offsets: the file readers' path)."""
         probs = self.offsets_problems()
         if probs:
             self.problem_label.setText("✗ " + "\n✗ ".join(probs))
             return
         part, _c, _o, extras, problems = self.inputs()
         vals = extras["values"]
-        folder = tempfile.mkdtemp(prefix="seasheet-")
-        tmp = os.path.join(folder, "edited offsets.csv")  # load_hull names the hull after its file
+        kw = {k: vals[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz") if k in vals and math.isfinite(vals[k])}
         try:
-            with open(tmp, "w", newline="", encoding="utf-8") as fh:
-                w = csv.writer(fh)
-                if self.offsets_view == "grid":  # the grid layout, cells as typed (the engine reads it)
-                    rows = self.m_grid.csv_rows()
-                    w.writerow(["x_m"] + [str(parse_float(c)) for c in rows[0][1:]])
-                    for row in rows[1:]:
-                        w.writerow([str(parse_float(c)) if c.strip() else "" for c in row])
-                else:
-                    w.writerow(["station", "x_m", "y_m", "z_m"])
-                    for row in self.m_off.points():
-                        w.writerow([int(row[0]), repr(float(row[1])), repr(float(row[2])), repr(float(row[3]))])
-            kw = {k: vals[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz") if k in vals and math.isfinite(vals[k])}
-            hull = bridge.load_hull(tmp, draft=vals.get("d"), rho=extras["rho"], x_positive="forward", **kw)
-        except (bridge.Unavailable, engine.InputError, OSError, ValueError) as exc:
+            if self.offsets_view == "grid":
+                data = {"grid": self.m_grid.arrays()}
+            else:
+                data = {"sections": self.m_off.sections()}
+            hull = bridge.hull_from_offsets(**data, draft=vals.get("d"), rho=extras["rho"], name="edited offsets", **kw)
+        except (bridge.Unavailable, engine.InputError, ValueError) as exc:
             self.say(f"offsets → hull: {exc}")
             return
-        finally:
-            shutil.rmtree(folder, ignore_errors=True)
         self.hull = hull
         self.hull_source = {"kind": "offsets", "name": getattr(hull, "name", "offsets")}
         self.strip_parts, self.strip = [], None

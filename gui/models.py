@@ -549,9 +549,14 @@ class GridOffsetsModel(QAbstractTableModel):
             msgs.append("offsets grid: at least 3 stations and 2 waterlines are needed")
         return msgs
 
-    def csv_rows(self) -> list[list[str]]:
-        """Rows for a CSV in the grid layout (empty columns and rows dropped)."""
-        return self._data_block()
+    def arrays(self):
+        """``(x (n_x,), z (n_z,), y (n_x, n_z))`` of the grid, blank cells NaN (engine.Hull.from_offsets'
+        ``grid``); empty columns and rows dropped. ValueError for a cell that is not a number."""
+        rows = self._data_block()
+        z = np.array([parse_float(c) for c in rows[0][1:]], float)
+        x = np.array([parse_float(r[0]) for r in rows[1:]], float)
+        y = np.array([[parse_float(c) for c in r[1:]] for r in rows[1:]], float).reshape(len(x), len(z))
+        return x, z, y
 
     # -- Qt model
     def rowCount(self, parent=QModelIndex()):

@@ -96,6 +96,26 @@ class Hull:
         self._notes = tuple(dict.fromkeys(notes + list(getattr(shape, "notes", ()))))
         self._panel_sets = {}  # (n_panels, spacing) -> PanelSet: one per discretisation (module note)
 
+    @classmethod
+    def from_offsets(cls, sections=None, *, grid=None, draft=None, L=None, x_positive="forward",
+                     x_origin="midship", name="offsets", rho=None, KG=None, OG=None, GM=None, LCG=None,
+                     kxx=None, kyy=None, kzz=None, n_sections=40, section_spacing="uniform") -> Hull:
+        """A hull from offsets in memory: what :func:`engine.load_hull` builds from the same table.
+
+        ``sections``: per station ``(x, y, z)`` or ``(station, x, y, z)``, y the half-breadths and z the
+        heights above base of its points, keel first or last (the points layout); or ``grid = (x, z, y)``:
+        stations x (n_x,), waterline heights z (n_z,), half-breadths y (n_x, n_z) with NaN for "no data
+        above" (the stations × waterlines layout). The parsing, the cut at ``draft`` and the fit between
+        stations are the file readers' own (engine/hull/offsets.py). ``x_positive``, ``x_origin``, ``L``
+        as for :func:`engine.load_hull`; the mass keywords, ``rho`` and ``n_sections`` as for :class:`Hull`.
+        """
+        from .offsets import offsets_shape
+
+        shape = offsets_shape(sections, grid=grid, draft=draft, L=L, x_positive=x_positive, x_origin=x_origin,
+                              source=f"{name} (in memory)")
+        return cls(shape, name=name, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy, kzz=kzz,
+                   n_sections=n_sections, section_spacing=section_spacing)
+
     # --- identity -------------------------------------------------------------------------------
     @property
     def name(self) -> str:

@@ -402,15 +402,19 @@ def _parse_grid(rows, p):
     return out
 
 
-def load_offsets(path, *, draft=None, L=None, x_positive="forward", x_origin="midship"):
-    """An :class:`OffsetShape` from a CSV/XLSX table (see the module docstring for the layouts)."""
-    path = Path(path)
+def _check_axes(x_positive, x_origin) -> None:
     p = Problems()
     if x_positive not in ("forward", "aft"):
         p.add("x_positive", x_positive, "'forward' or 'aft'")
     if x_origin not in ("midship", "ap", "fp"):
         p.add("x_origin", x_origin, "'midship' (x from L/2), 'ap' or 'fp' (x from a perpendicular)")
     p.raise_if_any()
+
+
+def load_offsets(path, *, draft=None, L=None, x_positive="forward", x_origin="midship"):
+    """An :class:`OffsetShape` from a CSV/XLSX table (see the module docstring for the layouts)."""
+    path = Path(path)
+    _check_axes(x_positive, x_origin)
     rows, comments = read_rows(path)
     meta = {}
     for line in comments:
@@ -418,10 +422,25 @@ def load_offsets(path, *, draft=None, L=None, x_positive="forward", x_origin="mi
             m = rx.search(line)
             if m and k not in meta:
                 meta[k] = float(m.group(1))
+    p = Problems()
     layout, secs = parse_table(rows, p)
     notes = []
     if x_positive == "forward" and any(re.search(r"positive\s+aft", c, re.I) for c in comments):
         notes.append("the file's header says x is positive aft, but x_positive='forward' was used")
+    return _shape(secs, p, layout=layout, source=path.name, draft=draft, L=L, x_positive=x_positive,
+                  x_origin=x_origin, meta=meta, notes=notes)
+
+
+def _shape(secs, p: Problems, *, layout, source, draft, L, x_positive, x_origin, meta=None, notes=()):
+    """The readers' common tail: parsed sections (label, x, y, z) in the given axes -> OffsetShape.
+
+    Applies the x direction and origin, takes ``draft`` and ``L`` from the keywords or else the table's
+    header ``meta`` (L: else the extent of the stations), and reports the parse problems ``p`` together
+    with the geometry's.
+    """
+    notes = list(notes)
+    where = "the file" if meta is not None else "the data"
+    meta = meta or {}
     sign = 1.0 if x_positive == "forward" else -1.0
     secs = [(lab, sign * x, y, z) for lab, x, y, z in secs]
     for key, given, unit in (("T", draft, "draft"), ("L", L, "L")):
@@ -430,27 +449,83 @@ def load_offsets(path, *, draft=None, L=None, x_positive="forward", x_origin="mi
     if draft is None:
         draft = meta.get("T")
         if draft is None:
-            p.add("draft", None, "a draught in m (not in the file: pass draft=...)")
+            p.add("draft", None, f"a draught in m (not in {where}: pass draft=...)")
     if L is None:
         L = meta.get("L")
         if L is None and secs:
             xs = [x for _, x, _, _ in secs]
             L = max(xs) - min(xs)
-            notes.append(f"L not in the file: L = extent of the stations = {L:.6g} m")
+            notes.append(f"L not in {where}: L = extent of the stations = {L:.6g} m")
     if draft is None:
         p.raise_if_any()
     if x_origin != "midship" and finite_number(L):
         shift = -0.5 * L if x_origin == "ap" else 0.5 * L
         secs = [(lab, x + shift, y, z) for lab, x, y, z in secs]
-    notes.insert(0, f"offsets ({layout} layout) from {path.name}")
+    notes.insert(0, f"offsets ({layout} layout) from {source}")
     try:
-        shape = OffsetShape(secs, draft, L, source=path.name, notes=notes)
+        shape = OffsetShape(secs, draft, L, source=source, notes=notes)
     except InputError as exc:  # report the table's problems and the geometry's together
         if not p:
             raise
         p.items.extend(exc.problems)
     p.raise_if_any()
     return shape
+
+
+def _memory_sections(sections, p: Problems) -> list:
+    """(label, x, y, z) per station from ``[(x, y, z)]`` or ``[(label, x, y, z)]`` (labels: 1, 2, …)."""
+    out = []
+    try:
+        items = list(sections)
+    except TypeError:
+        p.add("sections", sections, "a list of (x, y, z) or (station, x, y, z) per station")
+        return out
+    for i, s in enumerate(items):
+        try:
+            parts = tuple(s)
+            lab, x, y, z = parts if len(parts) == 4 else (i + 1,) + parts
+            out.append((str(lab), float(x), np.asarray(y, float).reshape(-1), np.asarray(z, float).reshape(-1)))
+        except (TypeError, ValueError) as exc:
+            p.add(f"sections[{i}]", repr(s)[:80], f"(x, y, z) or (station, x, y, z): x a number, y and z "
+                  f"arrays of numbers ({exc})")
+    return out
+
+
+def _memory_grid(grid, p: Problems) -> list:
+    """Table rows of the grid layout from ``(x (n_x,), z (n_z,), y (n_x, n_z))``, NaN for "no data above"."""
+    try:
+        x, z, y = grid
+        x, z = np.asarray(x, float).reshape(-1), np.asarray(z, float).reshape(-1)
+        y = np.asarray(y, float).reshape(len(x), len(z))
+    except (TypeError, ValueError) as exc:
+        p.add("grid", repr(grid)[:80], f"(x (n_x,), z (n_z,), y (n_x, n_z)) arrays of numbers ({exc})")
+        return []
+    rows = [["x"] + [float(v) for v in z]]
+    rows += [[float(xi)] + ["" if np.isnan(v) else float(v) for v in yi] for xi, yi in zip(x, y)]
+    return _parse_grid(rows, p)
+
+
+def offsets_shape(sections=None, *, grid=None, draft=None, L=None, x_positive="forward", x_origin="midship",
+                  source="memory"):
+    """An :class:`OffsetShape` from offsets in memory, through the same parsing and fit as the files.
+
+    ``sections``: per station ``(x, y, z)`` or ``(station, x, y, z)`` with y the half-breadths and z the
+    heights above base of its points (the points layout, what :func:`parse_table` gives for a file);
+    or ``grid = (x, z, y)``: stations x (n_x,), waterline heights z (n_z,) and half-breadths y
+    (n_x, n_z), NaN meaning "no data above" (the grid layout, closed and trimmed as a file's is).
+    ``draft`` is required (no header to read it from); ``L`` defaults to the extent of the stations.
+    """
+    _check_axes(x_positive, x_origin)
+    p = Problems()
+    if (sections is None) == (grid is None):
+        raise InputError.single("sections", "both" if grid is not None else None,
+                                "either sections (points layout) or grid (stations × waterlines), one of them")
+    if grid is not None:
+        layout, secs = "grid", _memory_grid(grid, p)
+    else:
+        layout, secs = "points", _memory_sections(sections, p)
+    return _shape(secs, p, layout=layout, source=source, draft=draft, L=L, x_positive=x_positive,
+                  x_origin=x_origin)
 
 
 # --- hulls -----------------------------------------------------------------------------------------

@@ -22,6 +22,8 @@ _EXPORTS = {
     "StripOptions": ".model",
     "Progress": ".model",
     "field_info": ".model",
+    "RunInputs": ".inputs",
+    "follow_mass": ".inputs",
     "constants": ".constants",
     # hulls
     "Hull": ".hull",

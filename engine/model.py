@@ -104,19 +104,24 @@ class Particulars:
     def validate(self) -> Particulars:
         """Raise :class:`engine.InputError` listing every problem; return self when valid."""
         p = Problems()
+        ok = set()  # fields that passed: a rule across fields runs only on valid ones (one cause, one error)
         for name in ("L", "B", "d"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and v > 0):
                 p.add(name, v, "a finite length > 0 m")
+            else:
+                ok.add(name)
         for name in ("Cb", "Cw", "Cm"):
             v = getattr(self, name)
             if not (isinstance(v, (int, float)) and math.isfinite(v) and 0 < v <= 1):
                 p.add(name, v, "a coefficient in (0, 1]")
-        if all(isinstance(getattr(self, n), (int, float)) for n in ("Cb", "Cw")) and self.Cw < self.Cb:
+            else:
+                ok.add(name)
+        if {"Cb", "Cw"} <= ok and self.Cw < self.Cb:
             p.add("Cw", self.Cw, f"Cw ≥ Cb (= {self.Cb}): the waterplane is at least as full as the block")
         if not math.isfinite(self.xf):
             p.add("xf", self.xf, "a finite distance in m")
-        elif math.isfinite(self.L) and abs(self.xf) > 0.5 * self.L:
+        elif "L" in ok and abs(self.xf) > 0.5 * self.L:
             p.add("xf", self.xf, f"|xf| ≤ L/2 = {0.5 * self.L} m")
         for name in ("kxx", "kyy", "kzz"):
             v = getattr(self, name)

@@ -14,6 +14,7 @@ import math
 import warnings
 
 import numpy as np
+from seasheet.engine import inputs
 
 from seasheet import engine
 
@@ -98,6 +99,30 @@ def StripOptions():
 
 def Project():
     return _public("Project")
+
+
+RunInputs = engine.RunInputs
+VERTICAL = inputs.VERTICAL  # KG, OG, GM, GML: one of them edited, the others follow
+
+
+def run_inputs(particulars: dict, conditions: dict, options: dict, **kw):
+    """engine.RunInputs.build: the window's cells as one record, or engine.InputError naming every problem."""
+    return engine.RunInputs.build(particulars, conditions, options, **kw)
+
+
+def on_hull(record, hull):
+    """The record with the mass set of a run on ``hull`` (engine.RunInputs.on_hull); unchanged without a hull."""
+    if record is None or hull is None:
+        return record
+    try:
+        return record.on_hull(hull)
+    except engine.InputError:  # the hull's own values do not fit the particulars typed: the record as typed
+        return record
+
+
+def follow_mass(name: str, value: float, *, hull=None, d=None) -> dict[str, float]:
+    """engine.follow_mass: KG, OG, GM, GM_L from the one edited."""
+    return engine.follow_mass(name, value, hull=hull, d=d)
 
 
 # Seed 001 Fig. 5 (shared/THEORY.md trap 4): what the window shows before engine.example_hull lands.

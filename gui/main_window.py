@@ -44,7 +44,6 @@ from .worker import RunController
 PARTICULAR_FIELDS = ("L", "B", "d", "Cb", "Cw", "Cm", "xf")
 MASS_FIELDS = ("KG", "OG", "LCG", "GM", "GML", "kxx", "kyy", "kzz")
 CONDITION_FIELDS = ("froude", "headings_deg", "wavelength_ratios")
-RHO_FIELD = ("rho", "kg/m³", "Water density (1000 fresh water, 1025 sea water)")
 DEFAULT_CONDITIONS = {"froude": (0.0, 0.15), "headings_deg": (180.0, 135.0), "wavelength_ratios": "0.3:3:28"}
 N_FORMULA = 121
 MAX_RECENT = 8
@@ -143,13 +142,14 @@ class MainWindow(QMainWindow):
         P, C, O = bridge.Particulars(), bridge.Conditions(), bridge.StripOptions()
         self.m_part = RecordModel(_fields(P, PARTICULAR_FIELDS), geometry_column=True, parent=self)
         self.m_mass = RecordModel(_fields(P, MASS_FIELDS), geometry_column=True, parent=self)
-        self.m_cond = RecordModel(_fields(C, CONDITION_FIELDS) + [RHO_FIELD],
+        R = bridge.RunInputs
+        self.m_cond = RecordModel(_fields(C, CONDITION_FIELDS) + _fields(R, ("rho",)),
                                   kinds={n: "list" for n in CONDITION_FIELDS}, parent=self)
         opt_info = bridge.record_fields(O)
         self._opt_defaults = bridge.record_defaults(O)  # every StripOptions field, new ones included
         kinds = {n: k for n, (k, _d) in self._opt_defaults.items()}
         self.m_opt = RecordModel([(n, u, d) for n, (u, d) in opt_info.items()] +
-                                 [("n_sections", "-", "Section intervals along the length (even; the hull's NX)")],
+                                 _fields(R, ("n_sections",)),
                                  kinds={**kinds, "n_sections": "int"}, parent=self)
         self.m_off = OffsetsModel(self)
         self.m_grid = GridOffsetsModel(self)
@@ -525,59 +525,52 @@ class MainWindow(QMainWindow):
 
     # ================================================================ validation
     def inputs(self):
-        """(Particulars | None, Conditions | None, StripOptions | None, extras, problems {field: message})."""
-        problems: dict[str, str] = {}
+        """``(engine.RunInputs | None, problems {field: message})``: the cells as the engine's one record.
+
+        A cell that is not a number is named here (and reaches the engine as unset); every other rule is
+        the engine's (RunInputs.build), which names each problem once, at its cause. None while any
+        cell is red."""
         vp, pp = self.m_part.values()
         vm, pm = self.m_mass.values()
         vc, pc = self.m_cond.values()
         vo, po = self.m_opt.values()
-        problems.update(pp)
-        problems.update(pm)
-        problems.update(pc)
-        problems.update(po)
-        part = cond = opts = None
-        pvals = {**vp, **vm}
-        missing = [n for n in ("L", "B", "d", "Cb", "Cw") if n not in pvals and n not in problems]
-        for n in missing:
-            problems[n] = "required"
-        if not any(k in problems for k in PARTICULAR_FIELDS + MASS_FIELDS):
-            try:
-                part = bridge.Particulars()(**pvals).validate()
-            except engine.InputError as exc:
-                for pr in exc.problems:
-                    for f in str(pr.field).split(","):
-                        problems.setdefault(f.strip(), f"{pr.value!r}: allowed {pr.allowed}")
-        if not any(k in problems for k in CONDITION_FIELDS):
-            try:
-                cond = bridge.Conditions()(**{k: vc[k] for k in CONDITION_FIELDS})
-            except engine.InputError as exc:
-                for pr in exc.problems:
-                    problems.setdefault(pr.field, f"{pr.value!r}: allowed {pr.allowed}")
-        L, lcg = pvals.get("L", math.nan), pvals.get("LCG", math.nan)
-        if "LCG" not in problems and math.isfinite(L) and math.isfinite(lcg) and abs(lcg) > 0.5 * L:
-            problems["LCG"] = f"{lcg!r}: allowed a distance from midship within ±L/2 = ±{0.5 * L:g} m"
-        rho = vc.get("rho", math.nan)
-        if "rho" not in problems and not (math.isfinite(rho) and 500.0 <= rho <= 1100.0):
-            problems["rho"] = f"{rho!r}: allowed a water density in [500, 1100] kg/m³"
-        nsec = vo.pop("n_sections", None)
-        if "n_sections" not in problems and not (isinstance(nsec, int) and 2 <= nsec <= 2000 and nsec % 2 == 0):
-            problems["n_sections"] = f"{nsec!r}: allowed an even whole number from 2 to 2000"
-        if not any(k in problems for k in vo):
-            try:
-                opts = bridge.StripOptions()(**vo)
-            except engine.InputError as exc:
-                for pr in exc.problems:
-                    problems.setdefault(pr.field, f"{pr.value!r}: allowed {pr.allowed}")
-            except TypeError as exc:
-                problems.setdefault("n_panels", str(exc))
-        extras = {"rho": rho, "n_sections": nsec, "values": pvals}
-        return part, cond, opts, extras, problems
+        problems = {**pp, **pm, **pc, **po}
+        unset = dict.fromkeys(problems)
+        part = {**vp, **vm, **{k: None for k in unset if k in PARTICULAR_FIELDS + MASS_FIELDS}}
+        opts = {**vo, **{k: None for k in unset if k in self.m_opt.names()}}
+        nsec = opts.pop("n_sections", None)
+        try:
+            record = bridge.run_inputs(part, {k: vc.get(k) for k in CONDITION_FIELDS}, opts,
+                                       rho=vc.get("rho", math.nan), n_sections=nsec, extrapolation=self.extrapolation)
+        except engine.InputError as exc:
+            record = None
+            for pr in exc.problems:
+                for f in str(pr.field).split(","):
+                    problems.setdefault(f.strip(), f"{pr.value!r}: allowed {pr.allowed}")
+        return (None if problems else record), problems
+
+    def formula_inputs(self, record):
+        """The record with the mass set the strip run uses on this hull (engine.RunInputs.on_hull)."""
+        return bridge.on_hull(record, self.hull)
+
+    def _follow_mass(self, name: str):
+        """KG, OG, GM or GM_L edited: the other three follow (engine.follow_mass on this hull)."""
+        vm, pm = self.m_mass.values()
+        if name in pm:
+            return
+        d = self.m_part.values()[0].get("d")
+        follow = bridge.follow_mass(name, vm.get(name, math.nan), hull=self.hull, d=d)
+        follow.pop(name, None)
+        if follow:
+            self.m_mass.set_values(follow)
 
     def _on_edited(self, name: str):
         if self._loading:
             return
         self._edit_t0 = time.perf_counter()
-        part, cond, opts, extras, problems = self.inputs()
+        if name in bridge.VERTICAL:
+            self._follow_mass(name)
+        _record, problems = self.inputs()
         for m in (self.m_part, self.m_mass, self.m_cond, self.m_opt):
             m.set_problems(problems)
         if problems:
@@ -591,7 +584,7 @@ class MainWindow(QMainWindow):
             self.problem_label.setStyleSheet(style)
         if name:
             self._mark_dirty()
-        if name in ("KG", "LCG", "OG", "*"):
+        if name in bridge.VERTICAL + ("LCG", "*"):
             self._refresh_geometry()
         if name in ("froude", "headings_deg", "*"):
             self._fill_selectors()
@@ -650,18 +643,20 @@ class MainWindow(QMainWindow):
 
     def update_formulas(self):
         """Recompute the formula curves for the chosen speed and heading and redraw."""
-        part, cond, _opts, extras, problems = self.inputs()
-        if part is None or cond is None or any(k in problems for k in PARTICULAR_FIELDS + MASS_FIELDS + ("rho",)):
+        record, _problems = self.inputs()
+        if record is None:
             self.say("formula curves wait for valid inputs (red cells)")
             self._edit_t0 = None
             return
+        record = self.formula_inputs(record)
+        part = record.particulars
         fn, beta = self.selected()
-        grid = self.formula_grid(cond)
-        ctx = curves.Context(L=part.L, B=part.B, rho=extras["rho"], g=engine.constants.G, froude=fn, heading_deg=beta)
+        grid = self.formula_grid(record.conditions)
+        ctx = curves.Context(L=part.L, B=part.B, rho=record.rho, g=engine.constants.G, froude=fn, heading_deg=beta)
         try:
             fres, notes = bridge.solve_formulas(part, bridge.Conditions()(froude=fn, headings_deg=beta,
-                                                                          wavelength_ratios=grid), rho=extras["rho"],
-                                                extrapolation=self.extrapolation)
+                                                                          wavelength_ratios=grid), rho=record.rho,
+                                                extrapolation=record.extrapolation)
             self.formula, self.formula_notes = (grid, fres, ctx), notes
             msg = None
         except bridge.Unavailable as exc:
@@ -723,9 +718,9 @@ class MainWindow(QMainWindow):
         try:
             pp = bridge.particulars_of(self.hull)
             L, B = pp["L"], pp["B"]
-        except Exception:  # noqa: BLE001
-            vals, _ = self.m_part.values()
-            L, B = vals.get("L", 1.0), vals.get("B", 1.0)
+        except Exception:  # noqa: BLE001 - no hull: the particulars typed
+            record = self.inputs()[0]
+            L, B = (record.particulars.L, record.particulars.B) if record is not None else (1.0, 1.0)
         rho = float(getattr(r, "rho", engine.constants.RHO))
         g = float(getattr(r, "g", engine.constants.G))
         return curves.Context(L=L, B=B, rho=rho, g=g, froude=fn, heading_deg=beta)
@@ -762,18 +757,20 @@ class MainWindow(QMainWindow):
         if self.hull is None:
             self.sections_tab.info.setText("no hull geometry")
             return None
-        part, cond, opts, extras, problems = self.inputs()
+        record, _problems = self.inputs()
+        if record is None:
+            self.sections_tab.info.setText("sections wait for valid inputs (red cells)")
+            return None
         fn, beta = self.selected()
-        vals = extras["values"]
-        ctx = curves.Context(L=vals.get("L", 1.0), B=vals.get("B", 1.0), rho=extras["rho"], g=engine.constants.G,
-                             froude=fn, heading_deg=beta)
+        part = record.particulars
+        ctx = curves.Context(L=part.L, B=part.B, rho=record.rho, g=engine.constants.G, froude=fn, heading_deg=beta)
         lam = self.sections_tab.lam()
         omega = float(curves.omegas(ctx, [lam])[1][0])
-        n = opts.n_panels if opts is not None else 30
+        n = record.options.n_panels
         if not (omega > 1e-6):
             self.sections_tab.set_data(None, None, None, f"λ/L {lam:g}: encounter frequency ω = 0 at Fn {fn:g}, β {beta:g}°")
             return None
-        return (id(self.hull), round(omega, 12), n, extras["rho"]), self.hull, omega, n, extras["rho"]
+        return (id(self.hull), round(omega, 12), n, record.rho), self.hull, omega, n, record.rho
 
     def update_sections(self):
         req = self.sections_request()
@@ -895,17 +892,19 @@ class MainWindow(QMainWindow):
         formulas are solved once per strip result and input state, the strip never again."""
         if self.strip is None:
             return None
-        part, _cond, _opts, extras, problems = self.inputs()
-        if part is None or any(k in problems for k in PARTICULAR_FIELDS + MASS_FIELDS + ("rho",)):
+        record, _problems = self.inputs()
+        if record is None:
             return None
-        key = (id(self.strip), repr(part), extras["rho"], self.extrapolation)
+        record = self.formula_inputs(record)
+        part = record.particulars
+        key = (id(self.strip), repr(part), record.rho, record.extrapolation)
         if self._cmp_cache is not None and self._cmp_cache[0] == key:
             return self._cmp_cache[1]
         r = self.strip
         cond = bridge.Conditions()(froude=tuple(np.atleast_1d(r.froude)), headings_deg=tuple(np.atleast_1d(r.headings_deg)),
                                    wavelength_ratios=tuple(np.atleast_1d(r.wavelength_ratios)))
         try:
-            fres, _n = bridge.solve_formulas(part, cond, rho=extras["rho"], extrapolation=self.extrapolation)
+            fres, _n = bridge.solve_formulas(part, cond, rho=record.rho, extrapolation=record.extrapolation)
             cmp, _n = bridge.compare(getattr(self, "_run_hull", None) or self.hull, cond, strip=r, formulas=fres)
         except (bridge.Unavailable, engine.InputError, ValueError) as exc:
             self.compare_label.setToolTip(f"comparison: {exc}")
@@ -963,15 +962,15 @@ class MainWindow(QMainWindow):
         if probs:
             self.problem_label.setText("✗ " + "\n✗ ".join(probs))
             return
-        part, _c, _o, extras, problems = self.inputs()
-        vals = extras["values"]
-        kw = {k: vals[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz") if k in vals and math.isfinite(vals[k])}
+        record, _problems = self.inputs()
+        draft = self.m_part.values()[0].get("d")
+        kw = record.mass() if record is not None else {"rho": getattr(self.hull, "rho", None)}
         try:
             if self.offsets_view == "grid":
                 data = {"grid": self.m_grid.arrays()}
             else:
                 data = {"sections": self.m_off.sections()}
-            hull = bridge.hull_from_offsets(**data, draft=vals.get("d"), rho=extras["rho"], name="edited offsets", **kw)
+            hull = bridge.hull_from_offsets(**data, draft=draft, name="edited offsets", **kw)
         except (bridge.Unavailable, engine.InputError, ValueError) as exc:
             self.say(f"offsets → hull: {exc}")
             return
@@ -1008,12 +1007,12 @@ class MainWindow(QMainWindow):
 
     def hull_from_particulars(self):
         """Replace the geometry by one synthesised from the particulars typed (the tables stay as typed)."""
-        part, _cond, opts, extras, problems = self.inputs()
-        if part is None or problems:
+        record, _problems = self.inputs()
+        if record is None:
             self.say("synthesize: fix the red cells first")
             return None
         try:
-            hull = bridge.hull_from_particulars(part, n_sections=extras["n_sections"] or 40, rho=extras["rho"])
+            hull = bridge.hull_from_particulars(record.particulars, n_sections=record.n_sections, rho=record.rho)
         except (bridge.Unavailable, engine.InputError) as exc:
             self.say(f"synthesize: {exc}")
             return None
@@ -1066,8 +1065,8 @@ class MainWindow(QMainWindow):
         if self._run.running():
             self.say_run("a strip run is already going")
             return False
-        part, cond, opts, extras, problems = self.inputs()
-        if problems:
+        record, _problems = self.inputs()
+        if record is None:
             self.say_run("strip: fix the red cells first")
             return False
         if self.hull is None:
@@ -1076,10 +1075,9 @@ class MainWindow(QMainWindow):
         if not bridge.strip_available():
             self.say_run("strip: engine.iter_strip is not available yet")
             return False
+        cond, opts = record.conditions, record.options
         try:
-            hull, applied = bridge.hull_with(self.hull, extras["values"], rho=extras["rho"])
-            if extras["n_sections"] and extras["n_sections"] != getattr(hull, "n_sections", extras["n_sections"]):
-                hull = hull.with_sections(extras["n_sections"], opts.section_spacing)
+            hull = record.hull_for(self.hull)
         except engine.InputError as exc:  # mass properties the hull refuses (LCG beyond L/2, …)
             problems = {pr.field: f"{pr.value!r}: allowed {pr.allowed}" for pr in exc.problems}
             for m in (self.m_mass, self.m_opt, self.m_cond):
@@ -1099,7 +1097,7 @@ class MainWindow(QMainWindow):
         self.actions["run"].setEnabled(False)
         self.actions["cancel"].setEnabled(True)
         self.cancel_button.setEnabled(True)
-        self.say_run("strip run started" + ("" if applied else " (mass properties: the hull's own)"))
+        self.say_run("strip run started")
         return True
 
     def cancel_strip(self):
@@ -1160,18 +1158,18 @@ class MainWindow(QMainWindow):
     def _state(self) -> dict:
         """The project document: engine.Project (hull with the mass properties typed, conditions,
         options) plus the tables as typed, so invalid cells are kept for the next session too."""
-        part, cond, opts, extras, problems = self.inputs()
+        record, _problems = self.inputs()
         if self.hull is None:
             raise files.ProjectError("no hull geometry to save (the hull module is not available)")
-        hull = self.hull
-        try:
-            hull, _ = bridge.hull_with(self.hull, extras["values"], rho=extras["rho"])
-            if extras["n_sections"] and extras["n_sections"] != hull.n_sections:
-                hull = hull.with_sections(extras["n_sections"], getattr(opts, "section_spacing", "uniform"))
-        except engine.InputError:
-            hull = self.hull  # invalid mass cells: the hull as it is; the typed text is kept in "gui"
-        project = bridge.Project()(hull=hull, conditions=cond or bridge.Conditions()(),
-                                   options=opts or bridge.StripOptions()(), name=getattr(hull, "name", ""))
+        hull = self.hull  # invalid cells: the hull as it is and default conditions; the typed text is kept in "gui"
+        if record is not None:
+            try:
+                hull = record.hull_for(self.hull)
+            except engine.InputError:
+                record = None
+        project = bridge.Project()(hull=hull, conditions=record.conditions if record else bridge.Conditions()(),
+                                   options=record.options if record else bridge.StripOptions()(),
+                                   name=getattr(hull, "name", ""))
         fn, beta = self.selected()
         gui = {
             "hull_source": dict(self.hull_source),
@@ -1304,18 +1302,20 @@ class MainWindow(QMainWindow):
     # --- export
     def export(self, kind: str, path) -> Path:
         """Export through engine.report; formula results are recomputed at the strip run's conditions."""
-        part, cond, _o, extras, problems = self.inputs()
-        cond = self.strip_conditions or cond
+        record, _problems = self.inputs()
+        cond = self.strip_conditions or (record.conditions if record is not None else None)
         if cond is None:
             raise engine.InputError.single("conditions", None, "valid conditions (see the red cells)")
         formula = None
-        if part is not None:
+        if record is not None:
+            record = self.formula_inputs(record)
             try:
-                formula, _notes = bridge.solve_formulas(part, cond, rho=extras["rho"], extrapolation=self.extrapolation)
+                formula, _notes = bridge.solve_formulas(record.particulars, cond, rho=record.rho,
+                                                        extrapolation=record.extrapolation)
             except bridge.Unavailable:
                 formula = None
         hull = getattr(self, "_run_hull", None) if self.strip is not None else None
-        hull = hull or self.hull or part
+        hull = hull or self.hull or (record.particulars if record is not None else None)
         src = self.hull_source
         out = bridge.export_report(kind, path, hull=hull, conditions=cond, strip=self.strip, formula=formula,
                                    hull_source=str(src.get("path") or src.get("name") or src.get("kind", "")),

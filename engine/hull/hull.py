@@ -13,7 +13,7 @@ from ..geometry import PanelSet
 from ..model import Particulars
 from .hydrostatics import Hydrostatics, geometric, resolve_vertical_g
 from .spacing import SPACINGS, stations
-from .validate import finite_number
+from .validate import check_n_sections, finite_number
 
 LCG_LCB_TOL = 1e-3  # |LCG − LCB| / L above which the hull is noted as out of trim equilibrium
 _DESIGN_PREFIXES = ("unstable in roll:", "unstable in pitch:", "not in trim equilibrium:")
@@ -55,9 +55,7 @@ class Hull:
             rho = constants.RHO
         if not (finite_number(rho) and 0 < rho <= 1e4):
             p.add("rho", rho, "a water density > 0 and ≤ 1e4 kg/m³")
-        if not (finite_number(n_sections) and float(n_sections).is_integer() and 2 <= n_sections <= 2000
-                and int(n_sections) % 2 == 0):
-            p.add("n_sections", n_sections, "an even whole number of intervals from 2 to 2000 (Simpson's rule)")
+        check_n_sections(p, n_sections)
         if section_spacing not in SPACINGS:
             p.add("section_spacing", section_spacing, "'uniform' or 'cosine'")
         self._shape = shape

@@ -14,6 +14,30 @@ def finite_number(v) -> bool:
     return isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, bool) and math.isfinite(v)
 
 
+N_SECTIONS_RANGE = (2, 2000)  # section intervals along the length (seed 001's NX)
+
+
+def check_n_sections(p: Problems, n, field: str = "n_sections") -> bool:
+    """Add a problem unless ``n`` is an even whole number of intervals in :data:`N_SECTIONS_RANGE`.
+
+    Even, because the strip sums integrate along the length by Simpson's rule, which takes the
+    intervals in pairs; the message names the nearest valid counts.
+    """
+    lo, hi = N_SECTIONS_RANGE
+    if finite_number(n) and float(n).is_integer() and lo <= n <= hi and int(n) % 2 == 0:
+        return True
+    near = ""
+    if finite_number(n):
+        k = min(max(float(n), lo), hi)
+        below, above = 2 * math.floor(k / 2), 2 * math.ceil(k / 2)
+        cands = sorted({c for c in (below, above) if lo <= c <= hi})
+        if cands:
+            near = ": nearest " + " or ".join(str(int(c)) for c in cands)
+    p.add(field, n, f"an even whole number of intervals from {lo} to {hi} (Simpson's rule along the length "
+                    f"takes them in pairs){near}")
+    return False
+
+
 def self_intersects(y: np.ndarray, z: np.ndarray):
     """The first pair (i, j) of non-adjacent segments of the polyline (y, z) that cross, or None.
 

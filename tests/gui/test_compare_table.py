@@ -27,9 +27,10 @@ def test_table_numbers_are_engine_compare(make_window, qtbot, small):
     set_cell(w.m_cond, "wavelength_ratios", "0.5, 0.7, 1.0, 1.5")
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
         assert w.run_strip() is True
-    part, cond, _o, extras, _p = w.inputs()
+    record = w.formula_inputs(w.inputs()[0])  # the mass set of the run (engine.RunInputs.on_hull)
+    part, cond = record.particulars, record.conditions
     with pytest.warns(engine.RangeWarning):  # short waves at Fn 0.15 lie outside (2.9)'s fitted range
-        fres = engine.solve_formulas(part, cond, rho=extras["rho"])
+        fres = engine.solve_formulas(part, cond, rho=record.rho)
     ref = engine.compare(w._run_hull, cond, strip=w.strip, formulas=fres)
     for nondim in (False, True):
         w.units.setCurrentIndex(1 if nondim else 0)
@@ -74,10 +75,11 @@ def test_extrapolation_setting_changes_the_long_wave_formulas_and_is_remembered(
     # source: engine.solve_formulas docstring: identical inside the fitted range, different outside it
     np.testing.assert_allclose(hh[inside], hs[inside], rtol=1e-12)
     assert np.max(np.abs(hh[~inside] - hs[~inside])) > 1e-3
-    part, _c, _o, extras, _p = w.inputs()
+    record = w.formula_inputs(w.inputs()[0])
+    assert record.extrapolation == "hold"  # the record carries the mode
     with pytest.warns(engine.RangeWarning):  # both extrapolations note the points outside the ranges
-        direct = engine.solve_formulas(part, engine.Conditions(froude=fres_hold.froude, headings_deg=fres_hold.headings_deg,
-                                                               wavelength_ratios=grid), rho=extras["rho"], extrapolation="hold")
+        direct = engine.solve_formulas(record.particulars, engine.Conditions(froude=fres_hold.froude, headings_deg=fres_hold.headings_deg,
+                                                               wavelength_ratios=grid), rho=record.rho, extrapolation="hold")
     np.testing.assert_allclose(np.asarray(fres_hold.rao_heave), np.asarray(direct.rao_heave), rtol=1e-12)
     w.dirty = False
     w.close()

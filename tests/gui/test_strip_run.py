@@ -86,7 +86,7 @@ def test_parts_join_to_the_single_run(make_window, qtbot, cell, small):
     small(w)
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
         w.run_strip()
-    one = engine.solve_strip(w._run_hull, w.strip_conditions, w.inputs()[2])
+    one = engine.solve_strip(w._run_hull, w.strip_conditions, w.inputs()[0].options)
     two = w.strip
     np.testing.assert_allclose(two.added_mass, one.added_mass, rtol=1e-10, atol=1e-12)
     np.testing.assert_allclose(two.rao("exact"), one.rao("exact"), rtol=1e-10, atol=1e-14)
@@ -184,7 +184,8 @@ def test_export_workbook_and_read_back(make_window, qtbot, tmp_path, cell, small
     # the strip heave added mass and the formula A33 at λ/L 1.0 are in the workbook as computed
     a33_strip = float(np.asarray(w.strip.added_mass)[0, 0, 1, 2, 2])
     assert any(abs(v - a33_strip) <= 1e-9 * abs(a33_strip) for v in numbers)
-    fres, _ = bridge.solve_formulas(w.inputs()[0], w.strip_conditions, rho=w.inputs()[3]["rho"])
+    record = w.formula_inputs(w.inputs()[0])
+    fres, _ = bridge.solve_formulas(record.particulars, w.strip_conditions, rho=record.rho)
     a33_f = float(np.asarray(fres.A33).reshape(-1)[1])
     assert any(abs(v - a33_f) <= 1e-9 * abs(a33_f) for v in numbers)
 
@@ -200,8 +201,8 @@ def test_export_json_and_csv_formula_only(window, tmp_path):
         pytest.skip(str(exc))
     out = window.export("json", tmp_path / "r.json")
     doc = json.loads(out.read_text(encoding="utf-8"))
-    part, cond, _o, extras, _p = window.inputs()
-    fres, _ = bridge.solve_formulas(part, cond, rho=extras["rho"])
+    record = window.formula_inputs(window.inputs()[0])
+    fres, _ = bridge.solve_formulas(record.particulars, record.conditions, rho=record.rho)
     want = np.asarray(fres.A33).reshape(-1)
 
     def numbers(o):

@@ -44,9 +44,11 @@ def test_formula_curves_follow_an_edit(window, qtbot, cell):
     assert not np.allclose(a33_after, a33_before)
     # the curve is the engine's own formula result at the new breadth (computed, not stored)
     grid, fres, _ctx = window.formula
-    part = engine.Particulars(**{**window.inputs()[3]["values"]})
+    record = window.inputs()[0]
+    assert record.particulars.B == 0.33
+    part = record.on_hull(window.hull).particulars  # the particulars typed, the mass set of the strip run
     ref, _notes = bridge.solve_formulas(part, engine.Conditions(froude=0.15, headings_deg=135.0, wavelength_ratios=grid),
-                                        rho=window.inputs()[3]["rho"])
+                                        rho=record.rho)
     np.testing.assert_allclose(a33_after, np.asarray(ref.A33).reshape(-1), rtol=1e-12)
     # the geometry column now flags B as differing from the hull
     assert "B" in window.m_part.flagged()
@@ -407,11 +409,35 @@ def test_strip_options_table_carries_every_engine_field(window, cell):
     """Every StripOptions field appears with the engine's default, typed as the record declares it."""
     import dataclasses
 
-    _p, _c, opts, _e, problems = window.inputs()
+    record, problems = window.inputs()
     assert problems == {}
-    assert opts == engine.StripOptions()  # defaults round-trip through the table
+    assert record.options == engine.StripOptions()  # defaults round-trip through the table
     for f in dataclasses.fields(engine.StripOptions):
         assert f.name in window.m_opt.names()
     strs = [f.name for f in dataclasses.fields(engine.StripOptions) if f.type in ("str", str)]
     assert cell(window.m_opt, strs[0], "nonsense")
     assert strs[0] in window.m_opt.problems()  # the engine's own validation names the field
+
+
+def test_kg_edit_moves_og_and_gm_and_both_sides_read_one_mass_set(window, cell):
+    """One mass record: OG, GM, GM_L follow an edited KG, and the formulas get the strip run's mass set."""
+    assert cell(window.m_mass, "KG", "0.09")
+    vals, problems = window.m_mass.values()
+    assert problems == {}
+    hs = window.hull.hydrostatics()  # source: OG = d − KG, GM = KB + BM − KG (engine.follow_mass)
+    assert vals["OG"] == pytest.approx(hs.d - 0.09, rel=1e-5) and vals["GM"] == pytest.approx(hs.kb + hs.bm - 0.09, rel=1e-5)
+    assert not {"OG", "GM", "GML"} & set(window.m_mass.flagged())  # the geometry column agrees
+    window.update_formulas()  # (edits are coalesced to one recompute per event-loop turn)
+    record, _ = window.inputs()
+    formula_side = window.formula[1].particulars
+    strip_side = record.hull_for(window.hull).particulars
+    for k in ("KG", "OG", "GM", "GML", "LCG", "kxx", "kyy", "kzz"):
+        assert getattr(formula_side, k) == getattr(strip_side, k), k
+
+
+def test_an_invalid_length_is_one_error(window, cell):
+    assert cell(window.m_part, "L", "-2")
+    _record, problems = window.inputs()
+    assert set(problems) == {"L"}  # no knock-on on xf or LCG, which are checked against L
+    assert cell(window.m_opt, "n_sections", "61")
+    assert "Simpson" in window.m_opt.problems()["n_sections"] and "60 or 62" in window.m_opt.problems()["n_sections"]

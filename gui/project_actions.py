@@ -1,0 +1,322 @@
+"""The window's project actions: examples, open/save, recent files, import offsets, export.
+
+Nothing is lost: edits mark the title, and every action that would drop them asks first (``confirm``);
+saves are atomic (:mod:`gui.files`). Dialogs are injectable (``confirm``, ``ask_path``).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+from PySide6.QtWidgets import (
+    QFileDialog,
+    QMessageBox,
+)
+
+from seasheet import engine
+
+from . import bridge, files
+from .input_panel import CONDITION_FIELDS, MASS_FIELDS, PARTICULAR_FIELDS
+
+MAX_RECENT = 8
+DEFAULT_CONDITIONS = {"froude": (0.0, 0.15), "headings_deg": (180.0, 135.0), "wavelength_ratios": "0.3:3:28"}
+
+
+def default_confirm(parent, question: str) -> str:
+    """'save', 'discard' or 'cancel' from a message box."""
+    box = QMessageBox(QMessageBox.Warning, "SeaSheet", question,
+                      QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, parent)
+    r = box.exec()
+    return {QMessageBox.Save: "save", QMessageBox.Discard: "discard"}.get(r, "cancel")
+
+
+def default_ask_path(parent, kind: str, title: str, filt: str) -> str | None:
+    if kind == "open":
+        path, _ = QFileDialog.getOpenFileName(parent, title, "", filt)
+    else:
+        path, _ = QFileDialog.getSaveFileName(parent, title, "", filt)
+    return path or None
+
+
+class ProjectActions:
+    """Mixin of the window: examples, open/save (atomic), recent files, import offsets, export reports,
+    the dirty mark in the title and the confirm-before-discard question."""
+
+    def load_example_checked(self, name: str):
+        if self._may_discard():
+            self.load_example(name)
+
+    def load_example(self, name: str):
+        """Open an example hull with the default conditions (the window is never empty)."""
+        try:
+            hull = bridge.example_hull(name)
+        except (bridge.Unavailable, engine.InputError) as exc:
+            hull = None
+            self.say(f"example hull: {exc}; showing seed 001 Fig. 5's particulars")
+        self._set_hull(hull, {"kind": "example", "name": name},
+                       values=None if hull is not None else bridge.FIG5_PARTICULARS,
+                       rho=hull.rho if hull is not None else engine.constants.RHO_FRESH)
+        self.path = None
+        self.dirty = False
+        self._update_title()
+
+    def _set_hull(self, hull, source: dict, values: dict | None = None, conditions: dict | None = None,
+                  options: dict | None = None, rho: float | None = None, offsets=None, offsets_grid=None):
+        self._loading = True
+        try:
+            self.hull, self.hull_source = hull, source
+            self.offsets_edited = offsets is not None or offsets_grid is not None
+            if values is None and hull is not None:
+                values = bridge.particulars_of(hull)
+            values = values or {}
+            self.m_part.set_values({k: values.get(k, math.nan) for k in PARTICULAR_FIELDS})
+            self.m_mass.set_values({k: values.get(k, math.nan) for k in MASS_FIELDS})
+            cond = dict(DEFAULT_CONDITIONS)
+            cond.update(conditions or {})
+            cond["rho"] = rho if rho is not None else (hull.rho if hull is not None else engine.constants.RHO)
+            self.m_cond.set_texts({k: v for k, v in cond.items() if isinstance(v, str)})  # ranges as typed
+            self.m_cond.set_values({k: v for k, v in cond.items() if not isinstance(v, str)})
+            opts = {n: d for n, (_k, d) in self._opt_defaults.items() if d is not None}
+            opts["n_sections"] = getattr(hull, "n_sections", 60)
+            opts.update(options or {})
+            self.m_opt.set_values(opts)
+            if offsets_grid is not None:
+                self.m_grid.set_block([[str(c) for c in r] for r in offsets_grid])
+                self._show_offsets_view("grid")
+            elif offsets is not None:
+                a = np.asarray(offsets, float).reshape(-1, 4)
+                self.m_off.set_points(a[:, 0], a[:, 1], a[:, 2], a[:, 3])
+                self._show_offsets_view("points")
+            else:
+                self._offsets_from_hull()
+            self.strip_parts, self.strip, self.strip_conditions = [], None, None
+            self._sec_key = None
+        finally:
+            self._loading = False
+        self._refresh_geometry()
+        self._on_edited("")
+        self._fill_selectors()
+        self._redraw_body_plan()
+        # synchronously: the window is never empty, and the formula code (numba kernels included) is
+        # loaded on this thread before any strip run can hold numba's compiler lock in the worker
+        self.update_formulas()
+
+    def _mark_dirty(self):
+        if not self.dirty:
+            self.dirty = True
+            self._update_title()
+
+    def _update_title(self):
+        name = self.path.name if self.path else (self.hull_source.get("name") or "untitled")
+        self.setWindowTitle(f"SeaSheet — {name}{' *' if self.dirty else ''}")
+
+    def _state(self) -> dict:
+        """The project document: engine.Project (hull with the mass properties typed, conditions,
+        options) plus the tables as typed, so invalid cells are kept for the next session too."""
+        record, _problems = self.inputs()
+        if self.hull is None:
+            raise files.ProjectError("no hull geometry to save (the hull module is not available)")
+        hull = self.hull  # invalid cells: the hull as it is and default conditions; the typed text is kept in "gui"
+        if record is not None:
+            try:
+                hull = record.hull_for(self.hull)
+            except engine.InputError:
+                record = None
+        project = bridge.Project()(hull=hull, conditions=record.conditions if record else bridge.Conditions()(),
+                                   options=record.options if record else bridge.StripOptions()(),
+                                   name=getattr(hull, "name", ""))
+        fn, beta = self.selected()
+        gui = {
+            "hull_source": dict(self.hull_source),
+            "tables": {"particulars": {n: self.m_part.text(n) for n in self.m_part.names()},
+                       "mass": {n: self.m_mass.text(n) for n in self.m_mass.names()},
+                       "conditions": {n: self.m_cond.text(n) for n in self.m_cond.names()},
+                       "options": {n: self.m_opt.text(n) for n in self.m_opt.names()}},
+            "offsets": self.m_off.points().tolist() if self.offsets_edited and self.offsets_view == "points" else None,
+            "offsets_grid": self.m_grid.block() if self.offsets_edited and self.offsets_view == "grid" else None,
+            "view": {"froude": fn, "heading_deg": beta},
+        }
+        return files.project_doc(project, gui)
+
+    def save_project(self, path) -> Path:
+        """Save atomically; a name without '.json' gets it (engine.load_hull reads projects by that suffix)."""
+        path = Path(path)
+        if path.suffix.lower() != ".json":
+            path = path.with_name(path.name + ".json")
+        p = files.save_project(path, self._state())
+        self.path = p
+        self.dirty = False
+        self._add_recent(p)
+        self._update_title()
+        self.say(f"saved {p.name}")
+        return p
+
+    def save(self) -> bool:
+        if self.path is None:
+            return self.save_as_dialog()
+        try:
+            self.save_project(self.path)
+            return True
+        except (files.ProjectError, OSError) as exc:
+            self.say(f"save: {exc}")
+            return False
+
+    def save_as_dialog(self) -> bool:
+        path = self.ask_path("save", "Save project as", "SeaSheet project (*.json)")
+        if not path:
+            return False
+        try:
+            self.save_project(path)
+            return True
+        except (files.ProjectError, OSError) as exc:
+            self.say(f"save: {exc}")
+            return False
+
+    def open_project(self, path):
+        """Open a project file; a bad file raises files.ProjectError and changes nothing."""
+        doc, project = files.load_project(path)
+        gui = doc.get("gui") or {}
+        src = gui.get("hull_source") or {"kind": "project", "path": str(Path(path).absolute())}
+        cond = project.conditions
+        self._set_hull(project.hull, src,
+                       conditions={k: tuple(getattr(cond, k)) for k in CONDITION_FIELDS},
+                       options={k: getattr(project.options, k) for k in bridge.record_fields(type(project.options))},
+                       rho=project.hull.rho, offsets=gui.get("offsets"), offsets_grid=gui.get("offsets_grid"))
+        t = gui.get("tables") or {}
+        self._loading = True
+        try:
+            for m, key in ((self.m_part, "particulars"), (self.m_mass, "mass"), (self.m_cond, "conditions"),
+                           (self.m_opt, "options")):
+                m.set_texts(t.get(key) or {})
+        finally:
+            self._loading = False
+        self._fill_selectors()
+        view = gui.get("view") or {}
+        for combo, k in ((self.speed, "froude"), (self.heading, "heading_deg")):
+            if view.get(k) is not None:
+                for i in range(combo.count()):
+                    if abs(combo.itemData(i) - float(view[k])) < 1e-9:
+                        combo.setCurrentIndex(i)
+        self._refresh_geometry()
+        self._on_edited("")
+        self.update_formulas()
+        self._redraw_body_plan()
+        self.path = Path(path).absolute()
+        self.dirty = False
+        self._add_recent(self.path)
+        self._update_title()
+        return doc
+
+    def open_project_dialog(self):
+        if not self._may_discard():
+            return
+        path = self.ask_path("open", "Open project", "SeaSheet project (*.json)")
+        if path:
+            self._open_reporting(path)
+
+    def _open_reporting(self, path):
+        try:
+            self.open_project(path)
+            self.say(f"opened {Path(path).name}")
+        except (files.ProjectError, OSError) as exc:
+            self.say(f"open: {exc}")
+
+    def new_project(self):
+        if self._may_discard():
+            self.load_example("modified-wigley")
+            self.say("new project from the example hull")
+
+    def _may_discard(self) -> bool:
+        """True when there is nothing unsaved or the user agrees (saving first if asked)."""
+        if not self.dirty:
+            return True
+        answer = self.confirm("The project has unsaved changes. Save them first?")
+        if answer == "save":
+            return self.save()
+        return answer == "discard"
+
+    def recent_files(self) -> list[str]:
+        v = self.settings.value("recent", [])
+        if isinstance(v, str):
+            v = [v]
+        return [str(p) for p in (v or [])]
+
+    def _add_recent(self, path):
+        rec = [str(Path(path).absolute())] + [p for p in self.recent_files() if p != str(Path(path).absolute())]
+        self.settings.setValue("recent", rec[:MAX_RECENT])
+        self._fill_recent_menu()
+
+    def _fill_recent_menu(self):
+        self.recent_menu.clear()
+        for p in self.recent_files():
+            a = self.recent_menu.addAction(p)
+            a.triggered.connect(lambda _=False, p=p: self._may_discard() and self._open_reporting(p))
+        self.recent_menu.setEnabled(bool(self.recent_files()))
+
+    def import_offsets(self, path, x_positive: str = "forward", **kw):
+        """Load an offsets file (CSV/XLSX) as the hull, keeping the conditions typed."""
+        vc, _ = self.m_cond.values()
+        hull = bridge.load_hull(path, x_positive=x_positive, **kw)
+        if x_positive == "forward" and any("positive aft" in n for n in getattr(hull, "notes", ())):
+            # the file's own header says x is positive aft (the S-175 layout): read it that way
+            x_positive = "aft"
+            hull = bridge.load_hull(path, x_positive=x_positive, **kw)
+        conds = {k: vc[k] for k in CONDITION_FIELDS if k in vc}
+        self._set_hull(hull, {"kind": "file", "path": str(Path(path).absolute()), "x_positive": x_positive},
+                       conditions=conds, rho=hull.rho)
+        grid = files.grid_rows(path) if x_positive == "forward" and kw.get("x_origin", "midship") == "midship" else None
+        if grid is not None:  # a stations × waterlines file: the grid view shows its cells as they are
+            self._loading = True
+            try:
+                self.m_grid.set_block(grid)
+                self._show_offsets_view("grid")
+            finally:
+                self._loading = False
+            self._redraw_body_plan()
+        self._mark_dirty()
+        self.say(f"imported {Path(path).name}" + (" (stations × waterlines: shown as the file has it)" if grid else ""))
+        return hull
+
+    def import_offsets_dialog(self):
+        path = self.ask_path("open", "Import offsets", "Offsets (*.csv *.xlsx)")
+        if not path:
+            return
+        try:
+            self.import_offsets(path)
+        except (bridge.Unavailable, engine.InputError, OSError) as exc:
+            self.say(f"import offsets: {exc}")
+
+    def export(self, kind: str, path) -> Path:
+        """Export through engine.report; formula results are recomputed at the strip run's conditions."""
+        record, _problems = self.inputs()
+        cond = self.strip_conditions or (record.conditions if record is not None else None)
+        if cond is None:
+            raise engine.InputError.single("conditions", None, "valid conditions (see the red cells)")
+        formula = None
+        if record is not None:
+            record = self.formula_inputs(record)
+            try:
+                formula, _notes = bridge.solve_formulas(record.particulars, cond, rho=record.rho,
+                                                        extrapolation=record.extrapolation)
+            except bridge.Unavailable:
+                formula = None
+        hull = getattr(self, "_run_hull", None) if self.strip is not None else None
+        hull = hull or self.hull or (record.particulars if record is not None else None)
+        src = self.hull_source
+        out = bridge.export_report(kind, path, hull=hull, conditions=cond, strip=self.strip, formula=formula,
+                                   hull_source=str(src.get("path") or src.get("name") or src.get("kind", "")),
+                                   command="SeaSheet GUI")
+        self.say(f"exported {Path(path).name}")
+        return Path(out) if out else Path(path)
+
+    def export_dialog(self, kind: str):
+        filt = {"xlsx": "Excel workbook (*.xlsx)", "json": "JSON (*.json)", "csv": "CSV (*.csv)"}[kind]
+        path = self.ask_path("save", f"Export {kind.upper()}", filt)
+        if not path:
+            return
+        try:
+            self.export(kind, path)
+        except (bridge.Unavailable, engine.InputError, OSError) as exc:
+            self.say(f"export: {exc}")

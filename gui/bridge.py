@@ -1,15 +1,13 @@
-"""The GUI's only door into the engine: public names of ``engine`` (shared/API.md), guarded.
+"""The GUI's only door into the engine: every gui module reaches ``seasheet.engine`` through here.
 
-Pieces of the engine land at different times. Every call here either returns what the engine gives or
-raises :class:`Unavailable` with a sentence the window can show ("… not available yet"), so no part of
-the window crashes on a missing piece. Warnings of the engine (``engine.RangeWarning``) are captured and
-returned as notes instead of escaping, because the window shows them in its status line.
-This module imports no Qt.
+Each name is the engine's public API (shared/API.md), called directly: no name is guessed and nothing is
+substituted when a call fails. ``tests/test_architecture.py`` fails if any other gui module imports the
+engine. Warnings of the engine (``engine.RangeWarning``) are captured and returned as notes instead of
+escaping, because the window shows them in its status line. This module imports no Qt.
 """
 
 from __future__ import annotations
 
-import importlib
 import math
 import warnings
 
@@ -19,37 +17,9 @@ from seasheet.engine import inputs
 from seasheet import engine
 
 
-class Unavailable(RuntimeError):
-    """A piece of the engine is not available (yet): the message says which."""
-
-
-def _public(name: str):
-    """``engine.<name>`` or :class:`Unavailable` when its module has not landed or fails to import."""
-    try:
-        return getattr(engine, name)
-    except (ImportError, AttributeError, NotImplementedError) as exc:
-        raise Unavailable(f"engine.{name} is not available yet ({type(exc).__name__}: {exc})") from None
-    except SyntaxError as exc:  # a half-written module of a colleague: never crash the window
-        raise Unavailable(f"engine.{name} does not import ({exc})") from None
-
-
 def available(name: str) -> bool:
-    """True when ``engine.<name>`` imports."""
-    try:
-        _public(name)
-        return True
-    except Unavailable:
-        return False
-
-
-def _guard(fn, what: str, *args, **kwargs):
-    """Call ``fn``; engine.InputError passes through, missing pieces become :class:`Unavailable`."""
-    try:
-        return fn(*args, **kwargs)
-    except engine.InputError:
-        raise
-    except (NotImplementedError, ImportError) as exc:
-        raise Unavailable(f"{what} is not available yet ({exc})") from None
+    """True when ``engine.<name>`` is a public name of the engine."""
+    return name in engine.__all__
 
 
 def call_collecting_warnings(fn, *args, **kwargs):
@@ -69,7 +39,7 @@ def call_collecting_warnings(fn, *args, **kwargs):
 
 def record_fields(record_type) -> dict[str, tuple[str, str]]:
     """``{name: (unit, doc)}`` from ``engine.field_info``."""
-    return _public("field_info")(record_type)
+    return engine.field_info(record_type)
 
 
 def record_defaults(record_type) -> dict:
@@ -86,21 +56,25 @@ def record_defaults(record_type) -> dict:
 
 
 def Particulars():
-    return _public("Particulars")
+    return engine.Particulars
 
 
 def Conditions():
-    return _public("Conditions")
+    return engine.Conditions
 
 
 def StripOptions():
-    return _public("StripOptions")
+    return engine.StripOptions
 
 
 def Project():
-    return _public("Project")
+    return engine.Project
 
 
+InputError = engine.InputError
+Cancelled = engine.Cancelled
+Progress = engine.Progress
+constants = engine.constants
 RunInputs = engine.RunInputs
 VERTICAL = inputs.VERTICAL  # KG, OG, GM, GML: one of them edited, the others follow
 
@@ -125,37 +99,27 @@ def follow_mass(name: str, value: float, *, hull=None, d=None) -> dict[str, floa
     return engine.follow_mass(name, value, hull=hull, d=d)
 
 
-# Seed 001 Fig. 5 (shared/THEORY.md trap 4): what the window shows before engine.example_hull lands.
-# Cb, Cw from (247); Cm = 10/11 from (244) at midship (∫(1 − ζ¹⁰)dζ); k_xx = 0.35 B, k_yy = k_zz = 0.248 L.
-FIG5_PARTICULARS = dict(L=2.0, B=0.3, d=0.125, Cb=0.56073, Cw=0.69333, Cm=10.0 / 11.0, xf=0.0,
-                        KG=0.125 - 0.0404, OG=0.0404, LCG=0.0, GM=0.03902, GML=2.05199,
-                        kxx=0.105, kyy=0.496, kzz=0.496)
-
-
 def example_names() -> list[str]:
-    try:
-        return list(_guard(_public("example_hulls"), "engine.example_hulls"))
-    except Unavailable:
-        return ["modified-wigley"]
+    return list(engine.example_hulls())
 
 
 def example_hull(name: str):
-    """The engine's example hull, or :class:`Unavailable`."""
-    return _guard(_public("example_hull"), "engine.example_hull", name)
+    """The engine's example hull (engine.InputError for an unknown name)."""
+    return engine.example_hull(name)
 
 
 def hull_from_particulars(particulars, **kw):
     """engine.hull_from_particulars: a plausible hull whose Cb, Cw and LCF match the particulars."""
-    return _guard(_public("hull_from_particulars"), "engine.hull_from_particulars", particulars, **kw)
+    return engine.hull_from_particulars(particulars, **kw)
 
 
 def load_hull(path, **kw):
-    return _guard(_public("load_hull"), "engine.load_hull", str(path), **kw)
+    return engine.load_hull(str(path), **kw)
 
 
 def hull_from_offsets(**kw):
     """engine.Hull.from_offsets: a hull from offsets in memory (``sections`` or ``grid``), as load_hull reads them."""
-    return _guard(engine.Hull.from_offsets, "engine.Hull.from_offsets", **kw)
+    return engine.Hull.from_offsets(**kw)
 
 
 def particulars_of(hull) -> dict[str, float]:
@@ -214,23 +178,19 @@ EXTRAPOLATIONS = ("seed", "hold")
 def solve_formulas(particulars, conditions, rho=None, extrapolation="seed"):
     """``(FormulaResult, notes)``; RangeWarnings become notes. ``extrapolation``: engine.solve_formulas'
     'seed' (the corrections as printed outside their fitted ranges) or 'hold' (held at the range ends)."""
-    fn = _public("solve_formulas")
-    return call_collecting_warnings(_guard, fn, "engine.solve_formulas", particulars, conditions, rho=rho,
-                                    extrapolation=extrapolation)
+    return call_collecting_warnings(engine.solve_formulas, particulars, conditions, rho=rho, extrapolation=extrapolation)
 
 
 def compare(hull, conditions, strip, formulas):
     """``(engine.compare(...), notes)`` of results already computed (nothing is solved twice)."""
-    fn = _public("compare")
-    return call_collecting_warnings(_guard, fn, "engine.compare", hull, conditions, strip=strip, formulas=formulas)
+    return call_collecting_warnings(engine.compare, hull, conditions, strip=strip, formulas=formulas)
 
 
 # ---------------------------------------------------------------- strip
 
 def iter_strip(hull, conditions, options, rho=None):
     """The engine's strip generator (``Progress`` yields, ``StripResult`` as StopIteration.value)."""
-    fn = _public("iter_strip")
-    return _guard(fn, "engine.iter_strip", hull, conditions, options, rho=rho)
+    return engine.iter_strip(hull, conditions, options, rho=rho)
 
 
 STRIP_METHODS = ("exact", "nsm", "stf")
@@ -270,34 +230,18 @@ def strip_available() -> bool:
 # ---------------------------------------------------------------- project files and report
 
 def report_module():
-    """``engine.report`` or :class:`Unavailable`."""
-    try:
-        return importlib.import_module("seasheet.engine.report")
-    except ImportError as exc:
-        raise Unavailable(f"engine.report is not available yet ({exc})") from None
+    """``engine.report`` (the writers and atomic writing)."""
+    from seasheet.engine import report
+
+    return report
 
 
 def _report_fn(kind: str):
-    mod = report_module()
-    names = {
-        "xlsx": ("write_excel", "write_xlsx", "export_excel", "excel_report", "write_workbook"),
-        "json": ("write_json", "export_json"),
-        "csv": ("write_csv", "export_csv"),
-    }[kind]
-    for n in names:
-        fn = getattr(mod, n, None)
-        if fn is not None:
-            return fn
-    for sub in ("excel", "json_csv", "jsonio", "csvio", "export"):
-        try:
-            m = importlib.import_module(f"seasheet.engine.report.{sub}")
-        except ImportError:
-            continue
-        for n in names:
-            fn = getattr(m, n, None)
-            if fn is not None:
-                return fn
-    raise Unavailable(f"engine.report has no {kind} writer yet")
+    """The engine's writer of a report kind: engine.write_excel, write_json or write_csv."""
+    try:
+        return {"xlsx": engine.write_excel, "json": engine.write_json, "csv": engine.write_csv}[kind]
+    except KeyError:
+        raise engine.InputError.single("kind", kind, "'xlsx', 'json' or 'csv'") from None
 
 
 def export_report(kind: str, path, *, hull=None, conditions=None, strip=None, formula=None, **extra):
@@ -306,6 +250,29 @@ def export_report(kind: str, path, *, hull=None, conditions=None, strip=None, fo
     The writers take ``(path, hull=, conditions=, formula=, strip=, …)`` (engine.report.build_content's
     keywords); formula and strip results must be for the same ``conditions``.
     """
-    fn = _report_fn(kind)
-    return _guard(fn, f"engine.report {kind}", str(path), hull=hull, conditions=conditions,
-                  formula=formula, strip=strip, **extra)
+    return _report_fn(kind)(str(path), hull=hull, conditions=conditions, formula=formula, strip=strip, **extra)
+
+
+# ---------------------------------------------------------------- one section, project files, command line
+
+def section_coefficients(y, z, omega, rho=None):
+    """``(added_mass, damping)`` (3, 3) of one half contour (engine.Section.from_points, engine.solve_section)."""
+    r = engine.solve_section(engine.Section.from_points(y, z), omega, rho=rho)
+    return np.asarray(r.added_mass), np.asarray(r.damping)
+
+
+def load_project(path):
+    """engine.load_project."""
+    return engine.load_project(path)
+
+
+def atomic_write_text(path, text: str, field: str = "path"):
+    """engine.report.atomic_write_text: temporary file beside the target, fsync, rename."""
+    return report_module().atomic_write_text(path, text, field=field)
+
+
+def cli_main(argv) -> int:
+    """The engine's command line (``seasheet run``, ``hydrostatics``, …), without Qt."""
+    from seasheet.engine import cli
+
+    return cli.main(argv)

@@ -48,20 +48,18 @@ def project_doc(project, gui: dict) -> dict:
 
 def save_project(path, doc: dict) -> Path:
     """Atomic write through engine.report.atomic_write_text (temporary file, fsync, rename)."""
-    from seasheet.engine import report
-
-    from seasheet import engine
+    from . import bridge
 
     try:
-        return Path(report.atomic_write_text(path, json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False) + "\n",
+        return Path(bridge.atomic_write_text(path, json.dumps(doc, indent=1, ensure_ascii=False, allow_nan=False) + "\n",
                                              field="project"))
-    except engine.InputError as exc:
+    except bridge.InputError as exc:
         raise ProjectError("; ".join(str(p) for p in exc.problems)) from None
 
 
 def load_project(path):
     """``(document, engine.Project)``; any defect raises ProjectError and nothing is changed."""
-    from seasheet import engine
+    from . import bridge
 
     p = Path(path)
     try:
@@ -82,8 +80,8 @@ def load_project(path):
         if not isinstance(gui.get("schema"), int) or gui["schema"] > SCHEMA:
             raise ProjectError(f"{p.name}: gui schema {gui.get('schema')!r}; this SeaSheet reads ≤ {SCHEMA}")
     try:
-        project = engine.load_project(p)
-    except engine.InputError as exc:
+        project = bridge.load_project(p)
+    except bridge.InputError as exc:
         raise ProjectError(f"{p.name}: " + "; ".join(str(x) for x in exc.problems)) from None
     return doc, project
 

@@ -23,8 +23,6 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from seasheet import engine
-
 from . import bridge
 from .models import RecordModel
 from .offsets_models import GridOffsetsModel, OffsetsModel, grid_to_points, points_to_grid
@@ -223,7 +221,7 @@ class InputPanel:
         try:
             record = bridge.run_inputs(part, {k: vc.get(k) for k in CONDITION_FIELDS}, opts,
                                        rho=vc.get("rho", math.nan), n_sections=nsec, extrapolation=self.extrapolation)
-        except engine.InputError as exc:
+        except bridge.InputError as exc:
             record = None
             for pr in exc.problems:
                 for f in str(pr.field).split(","):
@@ -321,7 +319,7 @@ class InputPanel:
             else:
                 data = {"sections": self.m_off.sections()}
             hull = bridge.hull_from_offsets(**data, draft=draft, name="edited offsets", **kw)
-        except (bridge.Unavailable, engine.InputError, ValueError) as exc:
+        except (bridge.InputError, ValueError) as exc:
             self.say(f"offsets → hull: {exc}")
             return
         self.hull = hull
@@ -339,7 +337,7 @@ class InputPanel:
             return None
         try:
             hull = bridge.hull_from_particulars(record.particulars, n_sections=record.n_sections, rho=record.rho)
-        except (bridge.Unavailable, engine.InputError) as exc:
+        except bridge.InputError as exc:
             self.say(f"synthesize: {exc}")
             return None
         self.hull = hull

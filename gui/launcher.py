@@ -19,9 +19,9 @@ def _has_display() -> bool:
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and (argv[0] in HEADLESS or argv[0] in ("-h", "--help", "--version")):
-        from seasheet.engine import cli
+        from seasheet.gui import bridge  # the engine's command line; no Qt is imported
 
-        return cli.main(argv)
+        return bridge.cli_main(argv)
     if not _has_display():
         print(
             "seasheet: no display found (DISPLAY and WAYLAND_DISPLAY are unset), so the window cannot "

@@ -15,8 +15,6 @@ from PySide6.QtWidgets import (
     QMessageBox,
 )
 
-from seasheet import engine
-
 from . import bridge, files
 from .input_panel import CONDITION_FIELDS, MASS_FIELDS, PARTICULAR_FIELDS
 
@@ -50,14 +48,8 @@ class ProjectActions:
 
     def load_example(self, name: str):
         """Open an example hull with the default conditions (the window is never empty)."""
-        try:
-            hull = bridge.example_hull(name)
-        except (bridge.Unavailable, engine.InputError) as exc:
-            hull = None
-            self.say(f"example hull: {exc}; showing seed 001 Fig. 5's particulars")
-        self._set_hull(hull, {"kind": "example", "name": name},
-                       values=None if hull is not None else bridge.FIG5_PARTICULARS,
-                       rho=hull.rho if hull is not None else engine.constants.RHO_FRESH)
+        hull = bridge.example_hull(name)
+        self._set_hull(hull, {"kind": "example", "name": name}, rho=hull.rho)
         self.path = None
         self.dirty = False
         self._update_title()
@@ -75,7 +67,7 @@ class ProjectActions:
             self.m_mass.set_values({k: values.get(k, math.nan) for k in MASS_FIELDS})
             cond = dict(DEFAULT_CONDITIONS)
             cond.update(conditions or {})
-            cond["rho"] = rho if rho is not None else (hull.rho if hull is not None else engine.constants.RHO)
+            cond["rho"] = rho if rho is not None else (hull.rho if hull is not None else bridge.constants.RHO)
             self.m_cond.set_texts({k: v for k, v in cond.items() if isinstance(v, str)})  # ranges as typed
             self.m_cond.set_values({k: v for k, v in cond.items() if not isinstance(v, str)})
             opts = {n: d for n, (_k, d) in self._opt_defaults.items() if d is not None}
@@ -122,7 +114,7 @@ class ProjectActions:
         if record is not None:
             try:
                 hull = record.hull_for(self.hull)
-            except engine.InputError:
+            except bridge.InputError:
                 record = None
         project = bridge.Project()(hull=hull, conditions=record.conditions if record else bridge.Conditions()(),
                                    options=record.options if record else bridge.StripOptions()(),
@@ -285,7 +277,7 @@ class ProjectActions:
             return
         try:
             self.import_offsets(path)
-        except (bridge.Unavailable, engine.InputError, OSError) as exc:
+        except (bridge.InputError, OSError) as exc:
             self.say(f"import offsets: {exc}")
 
     def export(self, kind: str, path) -> Path:
@@ -293,15 +285,12 @@ class ProjectActions:
         record, _problems = self.inputs()
         cond = self.strip_conditions or (record.conditions if record is not None else None)
         if cond is None:
-            raise engine.InputError.single("conditions", None, "valid conditions (see the red cells)")
+            raise bridge.InputError.single("conditions", None, "valid conditions (see the red cells)")
         formula = None
         if record is not None:
             record = self.formula_inputs(record)
-            try:
-                formula, _notes = bridge.solve_formulas(record.particulars, cond, rho=record.rho,
-                                                        extrapolation=record.extrapolation)
-            except bridge.Unavailable:
-                formula = None
+            formula, _notes = bridge.solve_formulas(record.particulars, cond, rho=record.rho,
+                                                    extrapolation=record.extrapolation)
         hull = getattr(self, "_run_hull", None) if self.strip is not None else None
         hull = hull or self.hull or (record.particulars if record is not None else None)
         src = self.hull_source
@@ -318,5 +307,5 @@ class ProjectActions:
             return
         try:
             self.export(kind, path)
-        except (bridge.Unavailable, engine.InputError, OSError) as exc:
+        except (bridge.InputError, OSError) as exc:
             self.say(f"export: {exc}")

@@ -21,8 +21,6 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from seasheet import engine
-
 from . import bridge, curves
 from .plots import PlotTab, SectionsTab
 from .widgets import CompareTable, HullView
@@ -128,17 +126,14 @@ class ResultsArea:
         part = record.particulars
         fn, beta = self.selected()
         grid = self.formula_grid(record.conditions)
-        ctx = curves.Context(L=part.L, B=part.B, rho=record.rho, g=engine.constants.G, froude=fn, heading_deg=beta)
+        ctx = curves.Context(L=part.L, B=part.B, rho=record.rho, g=bridge.constants.G, froude=fn, heading_deg=beta)
         try:
             fres, notes = bridge.solve_formulas(part, bridge.Conditions()(froude=fn, headings_deg=beta,
                                                                           wavelength_ratios=grid), rho=record.rho,
                                                 extrapolation=record.extrapolation)
             self.formula, self.formula_notes = (grid, fres, ctx), notes
             msg = None
-        except bridge.Unavailable as exc:
-            self.formula, self.formula_notes = None, []
-            msg = f"formulas: {exc}"
-        except engine.InputError as exc:
+        except bridge.InputError as exc:
             self.formula, self.formula_notes = None, []
             msg = f"formulas: {exc}"
         self.redraw()
@@ -196,8 +191,8 @@ class ResultsArea:
         except Exception:  # noqa: BLE001 - no hull: the particulars typed
             record = self.inputs()[0]
             L, B = (record.particulars.L, record.particulars.B) if record is not None else (1.0, 1.0)
-        rho = float(getattr(r, "rho", engine.constants.RHO))
-        g = float(getattr(r, "g", engine.constants.G))
+        rho = float(getattr(r, "rho", bridge.constants.RHO))
+        g = float(getattr(r, "g", bridge.constants.G))
         return curves.Context(L=L, B=B, rho=rho, g=g, froude=fn, heading_deg=beta)
 
     def strip_x(self, axis, i, j, ctx):
@@ -306,7 +301,7 @@ class ResultsArea:
         try:
             fres, _n = bridge.solve_formulas(part, cond, rho=record.rho, extrapolation=record.extrapolation)
             cmp, _n = bridge.compare(getattr(self, "_run_hull", None) or self.hull, cond, strip=r, formulas=fres)
-        except (bridge.Unavailable, engine.InputError, ValueError) as exc:
+        except (bridge.InputError, ValueError) as exc:
             self.compare_label.setToolTip(f"comparison: {exc}")
             cmp = None
         self._cmp_cache = (key, cmp)

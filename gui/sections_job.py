@@ -6,8 +6,6 @@ from __future__ import annotations
 import numpy as np
 from PySide6.QtCore import QTimer
 
-from seasheet import engine
-
 from . import bridge, curves
 from .worker import RunController
 
@@ -48,7 +46,7 @@ class SectionsJob:
             return None
         fn, beta = self.selected()
         part = record.particulars
-        ctx = curves.Context(L=part.L, B=part.B, rho=record.rho, g=engine.constants.G, froude=fn, heading_deg=beta)
+        ctx = curves.Context(L=part.L, B=part.B, rho=record.rho, g=bridge.constants.G, froude=fn, heading_deg=beta)
         lam = self.sections_tab.lam()
         omega = float(curves.omegas(ctx, [lam])[1][0])
         n = record.options.n_panels
@@ -82,12 +80,10 @@ class SectionsJob:
         live = [i for i in range(ps.n_sections) if not ps.degenerate[i]]
         A = np.full((len(live), 3, 3), np.nan)
         B = np.full((len(live), 3, 3), np.nan)
-        S = engine.Section
         for k, i in enumerate(live):
-            r = engine.solve_section(S.from_points(ps.y[i], ps.z[i]), omega, rho=rho)
-            A[k], B[k] = np.asarray(r.added_mass), np.asarray(r.damping)
+            A[k], B[k] = bridge.section_coefficients(ps.y[i], ps.z[i], omega, rho=rho)
             if k % 8 == 7:
-                yield engine.Progress(k + 1, len(live), "2D sections")
+                yield bridge.Progress(k + 1, len(live), "2D sections")
         return np.asarray(ps.x)[live], A, B, omega
 
     def _on_sections_done(self, results):

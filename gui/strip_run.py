@@ -15,8 +15,6 @@ from PySide6.QtWidgets import (
     QPushButton,
 )
 
-from seasheet import engine
-
 from . import bridge
 from .stacked import combine
 from .widgets import BlockMeter
@@ -80,7 +78,7 @@ class StripRun:
         """One part of a run (runs in the worker thread): the engine's generator, then the steady
         forces and other lazily computed quantities, so the GUI thread never computes them."""
         result = yield from bridge.iter_strip(hull, cond, opts)
-        yield engine.Progress(1, 1, "steady forces")
+        yield bridge.Progress(1, 1, "steady forces")
         result.gui_missing = bridge.prepare_strip(result)
         return result
 
@@ -102,7 +100,7 @@ class StripRun:
         cond, opts = record.conditions, record.options
         try:
             hull = record.hull_for(self.hull)
-        except engine.InputError as exc:  # mass properties the hull refuses (LCG beyond L/2, …)
+        except bridge.InputError as exc:  # mass properties the hull refuses (LCG beyond L/2, …)
             problems = {pr.field: f"{pr.value!r}: allowed {pr.allowed}" for pr in exc.problems}
             for m in (self.m_mass, self.m_opt, self.m_cond):
                 m.set_problems(problems)

@@ -17,7 +17,7 @@ import time
 
 from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
 
-from seasheet import engine
+from . import bridge
 
 
 class StripWorker(QObject):
@@ -75,9 +75,9 @@ class StripWorker(QObject):
                 self.progress.emit((k + 1) / n, f"part {k + 1}/{n} done")
                 self.partial.emit(k, result)
             self.finished.emit(results)
-        except engine.Cancelled:
+        except bridge.Cancelled:
             self.cancelled.emit()
-        except engine.InputError as exc:
+        except bridge.InputError as exc:
             self.failed.emit(str(exc))
         except Exception as exc:  # noqa: BLE001 - any engine failure goes to the status bar, not a crash
             self.failed.emit(f"{type(exc).__name__}: {exc}")

@@ -164,11 +164,6 @@ def test_a_failing_run_keeps_the_previous_results(make_window, qtbot, monkeypatc
 @needs_strip
 def test_export_workbook_and_read_back(make_window, qtbot, tmp_path, cell, small):
     openpyxl = pytest.importorskip("openpyxl")
-    try:
-        bridge.report_module()
-        bridge._report_fn("xlsx")
-    except bridge.Unavailable as exc:
-        pytest.skip(str(exc))
     w = make_window(parts=1)
     small(w)
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
@@ -194,11 +189,6 @@ def test_export_json_and_csv_formula_only(window, tmp_path):
     """Without a strip run the report carries the formula results; JSON read back equals them."""
     import json
 
-    try:
-        bridge._report_fn("json")
-        bridge._report_fn("csv")
-    except bridge.Unavailable as exc:
-        pytest.skip(str(exc))
     out = window.export("json", tmp_path / "r.json")
     doc = json.loads(out.read_text(encoding="utf-8"))
     record = window.formula_inputs(window.inputs()[0])

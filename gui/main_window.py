@@ -16,11 +16,7 @@ from pathlib import Path
 
 from PySide6.QtCore import QByteArray, QSettings, Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QKeySequence
-from PySide6.QtWidgets import (
-    QMainWindow,
-    QSplitter,
-    QToolBar,
-)
+from PySide6.QtWidgets import QMainWindow, QSplitter, QToolBar
 
 from . import bridge
 from .input_panel import InputPanel

@@ -10,10 +10,7 @@ import math
 from pathlib import Path
 
 import numpy as np
-from PySide6.QtWidgets import (
-    QFileDialog,
-    QMessageBox,
-)
+from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from . import bridge, files
 from .input_panel import CONDITION_FIELDS, MASS_FIELDS, PARTICULAR_FIELDS

@@ -9,11 +9,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from PySide6.QtWidgets import (
-    QLabel,
-    QProgressBar,
-    QPushButton,
-)
+from PySide6.QtWidgets import QLabel, QProgressBar, QPushButton
 
 from . import bridge
 from .stacked import combine

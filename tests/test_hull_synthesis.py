@@ -48,7 +48,11 @@ def test_synthesis_normals_and_ends():
 def test_synthesis_rejects_impossible_particulars():
     with pytest.raises(engine.InputError) as ei:
         engine.hull_from_particulars(Particulars(L=100.0, B=15.0, d=6.0, Cb=1.2, Cw=0.7))
-    assert {"Cb", "Cw"} <= {p.field for p in ei.value.problems}
+    # one cause, one error: Cb outside (0, 1] is named; Cw ≥ Cb is checked only against a valid Cb
+    assert [p.field for p in ei.value.problems] == ["Cb"]
+    with pytest.raises(engine.InputError) as ei:
+        engine.hull_from_particulars(Particulars(L=100.0, B=15.0, d=6.0, Cb=0.8, Cw=0.7))
+    assert [p.field for p in ei.value.problems] == ["Cw"]  # Cw < Cb, both valid coefficients
     with pytest.raises(engine.InputError) as ei:
         engine.hull_from_particulars(Particulars(L=100.0, B=15.0, d=6.0, Cb=0.6, Cw=0.7, xf=20.0))
     assert [p.field for p in ei.value.problems] == ["xf"]

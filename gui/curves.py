@@ -20,8 +20,8 @@ import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
-from seasheet.engine import variables
-from seasheet.engine.variables import nondim_factor
+
+from .bridge import nondim_factor, variables
 
 DOF = variables.DOF
 CHECK_POINTS = (0.5, 0.7, 1.0, 1.5)  # seed 000 Figs. 2.5, 3.4, 4.1, 4.2
@@ -285,7 +285,7 @@ def formula_side(fres, names, nondim: bool) -> dict:
     """{quantity: (n_speed, n_heading, n_wavelength)} of a FormulaResult as engine.compare pairs them
     (engine.comparison.formula_value and the seed forms of engine.variables), for the table before a
     strip run exists."""
-    from seasheet.engine.comparison import formula_value, plain_scale
+    from .bridge import formula_value, plain_scale
 
     p = fres.particulars
     k0 = (np.asarray(fres.omega) ** 2 / fres.g)[None, None, :]

@@ -16,9 +16,8 @@ import threading
 import time
 
 from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
-from seasheet.engine.pipeline import drive
 
-from seasheet import engine
+from . import bridge
 
 
 class StripWorker(QObject):
@@ -66,14 +65,14 @@ class StripWorker(QObject):
                         self.progress.emit(frac, f"{stage} {done}/{total}" + (f" (part {k + 1}/{n})" if n > 1 else ""))
 
                 # the engine's one driver loop: cancel between yields raises engine.Cancelled (handled below)
-                result, _ = drive(job(), relay, self._cancel.is_set)
+                result, _ = bridge.drive(job(), relay, self._cancel.is_set)
                 results.append(result)
                 self.progress.emit((k + 1) / n, f"part {k + 1}/{n} done")
                 self.partial.emit(k, result)
             self.finished.emit(results)
-        except engine.Cancelled:
+        except bridge.Cancelled:
             self.cancelled.emit()
-        except engine.InputError as exc:
+        except bridge.InputError as exc:
             self.failed.emit(str(exc))
         except Exception as exc:  # noqa: BLE001 - any engine failure goes to the status bar, not a crash
             self.failed.emit(f"{type(exc).__name__}: {exc}")

@@ -13,7 +13,7 @@ from ..geometry import PanelSet
 from ..model import Particulars
 from .hydrostatics import Hydrostatics, geometric, resolve_vertical_g
 from .spacing import SPACINGS, stations
-from .validate import finite_number
+from .validate import check_n_sections, finite_number
 
 LCG_LCB_TOL = 1e-3  # |LCG − LCB| / L above which the hull is noted as out of trim equilibrium
 _DESIGN_PREFIXES = ("unstable in roll:", "unstable in pitch:", "not in trim equilibrium:")
@@ -95,9 +95,7 @@ class Hull:
             rho = constants.RHO
         if not (finite_number(rho) and 0 < rho <= 1e4):
             p.add("rho", rho, "a water density > 0 and ≤ 1e4 kg/m³")
-        if not (finite_number(n_sections) and float(n_sections).is_integer() and 2 <= n_sections <= 2000
-                and int(n_sections) % 2 == 0):
-            p.add("n_sections", n_sections, "an even whole number of intervals from 2 to 2000 (Simpson's rule)")
+        check_n_sections(p, n_sections)
         if section_spacing not in SPACINGS:
             p.add("section_spacing", section_spacing, "'uniform' or 'cosine'")
         self._shape = shape
@@ -135,6 +133,26 @@ class Hull:
         self._mass_props = {"KG": KGv, "OG": OGv, "GM": GMv, "GML": GMLv, "LCG": float(LCG), **radii}
         self._notes = tuple(dict.fromkeys(notes + list(getattr(shape, "notes", ()))))
         self._panel_sets = {}  # (n_panels, spacing) -> PanelSet: one per discretisation (module note)
+
+    @classmethod
+    def from_offsets(cls, sections=None, *, grid=None, draft=None, L=None, x_positive="forward",
+                     x_origin="midship", name="offsets", rho=None, KG=None, OG=None, GM=None, LCG=None,
+                     kxx=None, kyy=None, kzz=None, n_sections=40, section_spacing="uniform") -> Hull:
+        """A hull from offsets in memory: what :func:`engine.load_hull` builds from the same table.
+
+        ``sections``: per station ``(x, y, z)`` or ``(station, x, y, z)``, y the half-breadths and z the
+        heights above base of its points, keel first or last (the points layout); or ``grid = (x, z, y)``:
+        stations x (n_x,), waterline heights z (n_z,), half-breadths y (n_x, n_z) with NaN for "no data
+        above" (the stations × waterlines layout). The parsing, the cut at ``draft`` and the fit between
+        stations are the file readers' own (engine/hull/offsets.py). ``x_positive``, ``x_origin``, ``L``
+        as for :func:`engine.load_hull`; the mass keywords, ``rho`` and ``n_sections`` as for :class:`Hull`.
+        """
+        from .offsets import offsets_shape
+
+        shape = offsets_shape(sections, grid=grid, draft=draft, L=L, x_positive=x_positive, x_origin=x_origin,
+                              source=f"{name} (in memory)")
+        return cls(shape, name=name, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy, kzz=kzz,
+                   n_sections=n_sections, section_spacing=section_spacing)
 
     # --- identity -------------------------------------------------------------------------------
     @property

@@ -1,11 +1,12 @@
-"""The GUI's pure helpers (no window): curve read-outs, deviations, frequencies, parts joined, parsing."""
+"""The GUI's pure helpers (no window): curve read-outs, deviations, frequencies, parsing."""
 
 import math
 
 import numpy as np
 import pytest
 from seasheet.gui import curves
-from seasheet.gui.models import _grid_to_points, format_list, parse_float, parse_list, tsv_block
+from seasheet.gui.models import format_list, parse_float, parse_list, tsv_block
+from seasheet.gui.offsets_models import _grid_to_points
 
 
 def test_at_points_hits_interpolates_and_refuses_to_extrapolate():

@@ -19,9 +19,9 @@ def _has_display() -> bool:
 def main(argv=None) -> int:
     argv = list(sys.argv[1:] if argv is None else argv)
     if argv and (argv[0] in HEADLESS or argv[0] in ("-h", "--help", "--version")):
-        from seasheet.engine import cli
+        from seasheet.gui import bridge  # the engine's command line; no Qt is imported
 
-        return cli.main(argv)
+        return bridge.cli_main(argv)
     if argv and not argv[0].startswith("-") and not os.path.exists(argv[0]) and "." not in os.path.basename(argv[0]):
         print(f"seasheet: unknown subcommand '{argv[0]}': choose one of {', '.join(HEADLESS)}, or give a "
               "project file to open in the window (seasheet --help)", file=sys.stderr)

@@ -461,7 +461,7 @@ def test_d14_odd_sections_say_why_and_the_nearest_counts(capsys):
     with pytest.raises(engine.InputError) as ei:
         engine.example_hull("box").with_sections(41)
     allowed = ei.value.problems[0].allowed
-    assert "Simpson" in allowed and "pairs of intervals" in allowed and "40 or 42" in allowed
+    assert "Simpson" in allowed and "in pairs" in allowed and "40 or 42" in allowed
     code, _, err = _run(capsys, "run", "--example", "box", "--method", "formulas", "--sections", "41")
     assert code == cli.EXIT_INPUT and "--sections" in err and "40 or 42" in err
 

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import InputError, RangeWarning
+from ..variables import nondim_factor
 from . import empirical
 
 # name -> (long name, unit): what plots, tables and Excel headers read (one place).
@@ -134,24 +135,13 @@ class FormulaResult:
         KA33, KA55, KB33, KB55 (or A33, A55, B33, B55): K/(ρBL), K/(ρBL³), K/(ρBLω_e), K/(ρBL³ω_e);
         E3S, E3FK, E3S_beam: 1/(ρgζ_aBL); E5S, E5FK: 1/(ρgζ_aBL²).
         """
-        p = self.particulars
-        rho, g, L, B = self.rho, self.g, p.L, p.B
-        K = self.K
-        we = np.abs(self.omega_e)  # seed 000's ω_e > 0 in the damping scale
-        with np.errstate(divide="ignore", invalid="ignore"):
-            scales = {
-                "A33": K / (rho * B * L), "A55": K / (rho * B * L**3),
-                "B33": K / (rho * B * L * we), "B55": K / (rho * B * L**3 * we),
-            }
-        for n in ("A33", "A55", "B33", "B55"):
-            scales["K" + n] = scales[n]
-        for n in ("E3S", "E3FK", "E3S_beam"):
-            scales[n] = 1.0 / (rho * g * B * L)
-        for n in ("E5S", "E5FK"):
-            scales[n] = 1.0 / (rho * g * B * L**2)
-        if name not in scales:
-            raise InputError.single("name", name, "one of " + ", ".join(scales))
-        return scales[name]
+        keys = {"A33": "KA33", "A55": "KA55", "B33": "KB33", "B55": "KB55", "E3S": "F", "E3FK": "F",
+                "E3S_beam": "F", "E5S": "M", "E5FK": "M"}
+        keys.update({"K" + n: keys[n] for n in ("A33", "A55", "B33", "B55")})
+        if name not in keys:
+            raise InputError.single("name", name, "one of " + ", ".join(keys))
+        p = self.particulars  # the one table of the seed forms: engine.variables.nondim_factor
+        return nondim_factor(keys[name], L=p.L, B=p.B, rho=self.rho, g=self.g, omega_e=self.omega_e)
 
     def nondim(self, name: str, frame: str = "seed000"):
         """Seed 000's non-dimensional form by name: KA33 = K·A33/(ρBL), KA55 = K·A55/(ρBL³),
@@ -169,13 +159,12 @@ class FormulaResult:
             return self.seed_frame[name] * scale
         return getattr(self, name) * scale
 
-    def added_resistance(self, method: str = "stawave2", *, L_E=None, L_R=None, T_A=None, T_F=None):
-        """Empirical added resistance R_AW/ζ_a² (N/m²), + opposing forward motion.
+    def added_resistance_with_notes(self, method: str = "stawave2", *, L_E=None, L_R=None, T_A=None, T_F=None):
+        """Empirical added resistance R_AW/ζ_a² (N/m², + opposing forward motion) and its range notes.
 
-        ``method``: "stawave2" (ITTC 7.5-04-01-01.1 / ISO 15016; NaN beyond ±45° off the bow) or
-        "liu2020" (Liu & Papanikolaou 2020, head to beam). L_E, L_R (entrance and run, m) default
-        from the power-law waterline (2.4); T_A, T_F (trim) default to level keel. Out-of-range
-        inputs warn (RangeWarning) and are appended to ``notes``.
+        Returns ``(values, notes)``: values on the result's grid and a tuple of the method's range notes
+        (returned beside the value: the result itself does not change). ``method`` and the keywords as
+        :meth:`added_resistance`.
         """
         p = self.particulars
         k_yy = self.kyy
@@ -193,8 +182,93 @@ class FormulaResult:
             )
         else:
             raise InputError.single("method", method, "'stawave2' or 'liu2020'")
+        return np.broadcast_to(r, self.shape).copy(), tuple(problems)
+
+    def added_resistance(self, method: str = "stawave2", *, L_E=None, L_R=None, T_A=None, T_F=None):
+        """Empirical added resistance R_AW/ζ_a² (N/m²), + opposing forward motion.
+
+        ``method``: "stawave2" (ITTC 7.5-04-01-01.1 / ISO 15016; NaN beyond ±45° off the bow) or
+        "liu2020" (Liu & Papanikolaou 2020, head to beam). L_E, L_R (entrance and run, m) default
+        from the power-law waterline (2.4); T_A, T_F (trim) default to level keel. Out-of-range
+        inputs warn (RangeWarning); :meth:`added_resistance_with_notes` returns them beside the values.
+        """
+        r, problems = self.added_resistance_with_notes(method, L_E=L_E, L_R=L_R, T_A=T_A, T_F=T_F)
         for msg in problems:
-            if msg not in self.notes:
-                self.notes.append(msg)
             warnings.warn(msg, RangeWarning, stacklevel=2)
-        return np.broadcast_to(r, self.shape).copy()
+        return r
+
+    def to_xarray(self, added_resistance: bool = True):
+        """The labelled dataset, with the strip result's names (engine.variables).
+
+        Parameters
+        ----------
+        added_resistance : bool
+            Add the empirical added resistance of both methods as ``formula_added_resistance``.
+
+        Returns
+        -------
+        xarray.Dataset
+            :meth:`labelled` as a Dataset.
+
+        Notes
+        -----
+        DOFs heave and pitch; ``added_mass``, ``damping`` (influenced_dof, dof) with the couplings A35 = A53,
+        B35 = B53 (docs/formulas.md (M4)); ``froude_krylov``, ``scattering``, ``exciting`` (influenced_dof);
+        ``rao`` (dof); ``scattering_beam`` (seed 000 (4.15)); ``formula_added_resistance`` (resistance_method
+        'stawave2', 'liu2020') when ``added_resistance``; its range notes go to the ``notes`` attribute
+        (no warning is raised here). Complex values stay complex; engine convention (``convention``).
+        """
+        return self.labelled(added_resistance).to_xarray()
+
+    def labelled(self, added_resistance: bool = True):
+        """The labelled arrays of :meth:`to_xarray` without building a Dataset (engine.dataset.Labelled)."""
+        from ..dataset import condition_coords, label
+
+        def pair(a, b, c, d):  # [[a, b], [c, d]] on the grid
+            return np.stack([np.stack([a, b], -1), np.stack([c, d], -1)], -2)
+
+        g = self.shape
+        full = lambda a: np.broadcast_to(np.asarray(a), g)  # noqa: E731
+        A35 = full(self.A35 if self.A35 is not None else np.full(g, np.nan))
+        B35 = full(self.B35 if self.B35 is not None else np.full(g, np.nan))
+        cdims = ("froude", "heading_deg", "wavelength_ratio")
+        arrays = {
+            "added_mass": pair(full(self.A33), A35, A35, full(self.A55)),
+            "damping": pair(full(self.B33), B35, B35, full(self.B55)),
+            "froude_krylov": np.stack([full(self.E3FK), full(self.E5FK)], -1),
+            "scattering": (cdims + ("influenced_dof",), np.stack([full(self.E3S), full(self.E5S)], -1)),
+            "exciting": (cdims + ("influenced_dof",), np.stack([full(self.E3), full(self.E5)], -1)),
+            "rao": (cdims + ("dof",), np.stack([full(self.rao_heave), full(self.rao_pitch)], -1)),
+            "scattering_beam": full(self.E3S_beam),
+        }
+        notes = list(self.notes)
+        methods = None
+        if added_resistance:
+            methods = ("stawave2", "liu2020")
+            vals = []
+            for m in methods:
+                v, extra = self.added_resistance_with_notes(m)
+                vals.append(v)
+                notes += [f"added resistance ({m}): {n}" for n in extra]
+            arrays["formula_added_resistance"] = np.stack(vals, -1)
+        coords = condition_coords(self.froude, self.headings_deg, self.wavelength_ratios, self.omega, self.omega_e)
+        r = self.restoring
+        attributes = {"result": "simplified formulas (Matsui et al., seed 000, completed)", "rho": self.rho,
+                      "g": self.g, "L": float(self.particulars.L), "B": float(self.particulars.B),
+                      "mass": float(self.mass), "inertia55": float(self.inertia55), "kyy": float(self.kyy),
+                      "C33": float(r.C33), "C35": float(r.C35), "C53": float(r.C53), "C55": float(r.C55),
+                      "notes": notes, "assumptions": list(self.assumptions)}
+        return label(arrays, coords, dofs={"influenced_dof": ("heave", "pitch"), "dof": ("heave", "pitch")},
+                     resistance_methods=methods, attributes=attributes)
+
+    def to_netcdf(self, path) -> None:
+        """Write :meth:`to_xarray` to a NetCDF file (complex values split as Capytaine does), atomically."""
+        from ..dataset import write_netcdf
+
+        write_netcdf(self.to_xarray(), path)
+
+    def to_dataframe(self):
+        """The long table (pandas.DataFrame) of :meth:`to_xarray`, complex values as re/im columns."""
+        from ..dataset import to_dataframe
+
+        return to_dataframe(self.to_xarray())

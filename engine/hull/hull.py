@@ -13,23 +13,10 @@ from ..geometry import PanelSet
 from ..model import Particulars
 from .hydrostatics import Hydrostatics, geometric, resolve_vertical_g
 from .spacing import SPACINGS, stations
-from .validate import finite_number
+from .validate import check_n_sections, finite_number
 
 LCG_LCB_TOL = 1e-3  # |LCG − LCB| / L above which the hull is noted as out of trim equilibrium
 _DESIGN_PREFIXES = ("unstable in roll:", "unstable in pitch:", "not in trim equilibrium:")
-
-
-def _sections_allowed(n) -> str:
-    """What n_sections allows, with why it is even and the nearest valid counts."""
-    text = ("an even whole number of intervals from 2 to 2000: the strip sums use Simpson's rule over the "
-            "stations, which integrates over pairs of intervals")
-    if finite_number(n) and 2 <= n <= 2000:
-        lo = max(2, 2 * math.floor(n / 2))
-        hi = min(2000, 2 * math.ceil(n / 2))
-        if lo == hi:
-            hi = lo + 2 if lo + 2 <= 2000 else lo
-        text += f" (nearest: {lo} or {hi})" if lo != hi else f" (nearest: {lo})"
-    return text
 
 
 def _design_notes(geo: dict, GM: float, GML: float, LCG: float, KG: float = math.nan) -> list[str]:
@@ -61,10 +48,50 @@ class Hull:
     :func:`engine.hull_from_particulars` or :func:`engine.example_hull`. Immutable: ``with_sections``
     and ``with_mass`` return new hulls.
 
-    Mass properties: give at most one of KG, OG, GM (two that disagree are an error naming both);
-    when none is given GM = 0.05 B is assumed. Missing radii of gyration default to k_xx = 0.35 B,
-    k_yy = k_zz = 0.25 L, a missing LCG to LCB (level trim). Every default is recorded in ``notes``,
-    and so are a negative GM or GM_L and an LCG more than 0.1 % of L off LCB (level trim assumed).
+    Parameters
+    ----------
+    shape : object
+        The geometry: an analytic, box, offsets or particulars shape of ``engine.hull``.
+    name : str, default "hull"
+        The hull's name, as reports and plots show it.
+    rho : float, optional
+        Water density, kg/m³, > 0 and ≤ 1e4 (None: ``engine.constants.RHO``).
+    KG : float, optional
+        Height of G above the keel, m.
+    OG : float, optional
+        Depth of G below the waterline, m.
+    GM : float, optional
+        Transverse metacentric height, m.
+    LCG : float, optional
+        Longitudinal position of G from midship, m, positive forward, within ±L/2 (None: LCB).
+    kxx, kyy, kzz : float, optional
+        Roll, pitch and yaw radii of gyration about G, m, > 0.
+    n_sections : int, default 60
+        Section intervals along the length: even (Simpson's rule), from 2 to 2000.
+    section_spacing : {'uniform', 'cosine'}, default 'uniform'
+        Station spacing along the length (``'cosine'``: finer at the ends).
+    notes : iterable of str, default ()
+        Notes to keep with the hull, before the ones it adds itself.
+
+    Raises
+    ------
+    engine.InputError
+        Naming every invalid value; two of KG, OG, GM that disagree are one problem naming both.
+
+    Notes
+    -----
+    Mass properties: give at most one of KG, OG, GM; when none is given GM = 0.05 B is assumed.
+    Missing radii of gyration default to k_xx = 0.35 B, k_yy = k_zz = 0.25 L, a missing LCG to LCB
+    (level trim). Every default is recorded in ``notes``, and so are a negative GM or GM_L and an LCG
+    more than 0.1 % of L off LCB (level trim assumed). Axes are seed 001's: x forward from midship,
+    z down from the waterline.
+
+    Examples
+    --------
+    >>> from seasheet import engine
+    >>> hull = engine.example_hull("box")
+    >>> hull.with_sections(20).n_sections, hull.n_sections
+    (20, 40)
     """
 
     def __init__(self, shape, *, name="hull", rho=None, KG=None, OG=None, GM=None, LCG=None, kxx=None,
@@ -74,9 +101,7 @@ class Hull:
             rho = constants.RHO
         if not (finite_number(rho) and 0 < rho <= 1e4):
             p.add("rho", rho, "a water density > 0 and ≤ 1e4 kg/m³")
-        if not (finite_number(n_sections) and float(n_sections).is_integer() and 2 <= n_sections <= 2000
-                and int(n_sections) % 2 == 0):
-            p.add("n_sections", n_sections, _sections_allowed(n_sections))
+        check_n_sections(p, n_sections)
         if section_spacing not in SPACINGS:
             p.add("section_spacing", section_spacing, "'uniform' or 'cosine'")
         self._shape = shape
@@ -115,6 +140,26 @@ class Hull:
         self._notes = tuple(dict.fromkeys(notes + list(getattr(shape, "notes", ()))))
         self._panel_sets = {}  # (n_panels, spacing) -> PanelSet: one per discretisation (module note)
 
+    @classmethod
+    def from_offsets(cls, sections=None, *, grid=None, draft=None, L=None, x_positive="forward",
+                     x_origin="midship", name="offsets", rho=None, KG=None, OG=None, GM=None, LCG=None,
+                     kxx=None, kyy=None, kzz=None, n_sections=40, section_spacing="uniform") -> Hull:
+        """A hull from offsets in memory: what :func:`engine.load_hull` builds from the same table.
+
+        ``sections``: per station ``(x, y, z)`` or ``(station, x, y, z)``, y the half-breadths and z the
+        heights above base of its points, keel first or last (the points layout); or ``grid = (x, z, y)``:
+        stations x (n_x,), waterline heights z (n_z,), half-breadths y (n_x, n_z) with NaN for "no data
+        above" (the stations × waterlines layout). The parsing, the cut at ``draft`` and the fit between
+        stations are the file readers' own (engine/hull/offsets.py). ``x_positive``, ``x_origin``, ``L``
+        as for :func:`engine.load_hull`; the mass keywords, ``rho`` and ``n_sections`` as for :class:`Hull`.
+        """
+        from .offsets import offsets_shape
+
+        shape = offsets_shape(sections, grid=grid, draft=draft, L=L, x_positive=x_positive, x_origin=x_origin,
+                              source=f"{name} (in memory)")
+        return cls(shape, name=name, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy, kzz=kzz,
+                   n_sections=n_sections, section_spacing=section_spacing)
+
     # --- identity -------------------------------------------------------------------------------
     @property
     def name(self) -> str:
@@ -152,7 +197,13 @@ class Hull:
         return self._rho * self._geo["volume"]
 
     def mass_properties(self) -> dict[str, float]:
-        """KG, OG, GM, GML, LCG, kxx, kyy, kzz (m)."""
+        """The resolved mass properties, defaults included.
+
+        Returns
+        -------
+        dict of str to float
+            ``KG``, ``OG``, ``GM``, ``GML``, ``LCG``, ``kxx``, ``kyy``, ``kzz``, all in m (a copy).
+        """
         return dict(self._mass_props)
 
     # --- derived records ------------------------------------------------------------------------
@@ -165,7 +216,14 @@ class Hull:
                            GML=m["GML"], kxx=m["kxx"], kyy=m["kyy"], kzz=m["kzz"])
 
     def hydrostatics(self) -> Hydrostatics:
-        """Hydrostatics of the hull at its draught with its mass properties (a frozen record)."""
+        """Hydrostatics of the hull at its draught with its mass properties.
+
+        Returns
+        -------
+        Hydrostatics
+            A frozen record: volume, areas, centres, metacentric radii, form coefficients, mass and the
+            position of G (units in ``engine.field_info(engine.Hydrostatics)``).
+        """
         m = self._mass_props
         return Hydrostatics(**self._geo, rho=self._rho, mass=self.mass, KG=m["KG"], OG=m["OG"],
                             LCG=m["LCG"], GM=m["GM"], GML=m["GML"])
@@ -179,6 +237,26 @@ class Hull:
     def panels(self, n_panels: int = 30, spacing: str = "uniform") -> PanelSet:
         """Sections × panels for the 2D solver at :attr:`x_sections`.
 
+        Parameters
+        ----------
+        n_panels : int, default 30
+            Panels per half section, keel to waterline, from 4 to 400.
+        spacing : {'uniform', 'cosine'}, default 'uniform'
+            Node spacing along each section's arc length.
+
+        Returns
+        -------
+        engine.geometry.PanelSet
+            Read-only arrays ``x`` (n_sections+1,), ``y``, ``z`` (n_sections+1, n_panels+1) in m,
+            ``nx`` (n_sections+1, n_panels) and ``degenerate`` (n_sections+1,).
+
+        Raises
+        ------
+        engine.InputError
+            If ``n_panels`` or ``spacing`` is invalid.
+
+        Notes
+        -----
         Nodes keel → waterline at ``uniform`` or ``cosine`` fractions of each section's arc length
         (analytic hulls: on the exact contour, every node on the surface; the box: the bilge corner is a
         node). n_x at the panel midpoints: analytic ∇F/|∇F| (seed 001 (246)) for the Wigley and the
@@ -204,11 +282,47 @@ class Hull:
         return self._panel_sets[key]
 
     def with_sections(self, n: int, spacing: str = "uniform") -> Hull:
-        """The same hull with ``n`` section intervals spaced ``uniform`` or ``cosine`` (finer at the ends)."""
+        """The same hull with another section discretisation.
+
+        Parameters
+        ----------
+        n : int
+            Section intervals along the length: even (Simpson's rule), from 2 to 2000.
+        spacing : {'uniform', 'cosine'}, default 'uniform'
+            Station spacing (``'cosine'``: finer at the ends).
+
+        Returns
+        -------
+        Hull
+            A new hull; the geometry and mass properties are those of this one.
+
+        Raises
+        ------
+        engine.InputError
+            If ``n`` or ``spacing`` is invalid.
+        """
         return self._copy(n_sections=n, section_spacing=spacing)
 
     def with_mass(self, **mass) -> Hull:
-        """The same hull with other mass properties (KG | OG | GM, LCG, kxx, kyy, kzz) or ``rho``."""
+        """The same hull with other mass properties or density.
+
+        Parameters
+        ----------
+        **mass : float
+            Any of ``KG`` | ``OG`` | ``GM`` (one of the three, m), ``LCG``, ``kxx``, ``kyy``, ``kzz`` (m)
+            and ``rho`` (kg/m³); the others keep this hull's values.
+
+        Returns
+        -------
+        Hull
+            A new hull; the "… not given" notes of the keys given are dropped, the design notes
+            (negative GM, trim) recomputed.
+
+        Raises
+        ------
+        engine.InputError
+            Naming every invalid value.
+        """
         kw = {"KG": self._mass_props["KG"], "LCG": self._mass_props["LCG"], "kxx": self._mass_props["kxx"],
               "kyy": self._mass_props["kyy"], "kzz": self._mass_props["kzz"]}
         if any(k in mass for k in ("KG", "OG", "GM")):
@@ -241,7 +355,14 @@ class Hull:
         return h
 
     def to_dict(self) -> dict:
-        """Geometry, density, mass properties and discretisation (the project file's ``hull``)."""
+        """The hull as the JSON-ready dict of a project file's ``hull`` entry.
+
+        Returns
+        -------
+        dict
+            ``name``, ``shape`` (its ``kind`` and parameters), ``rho`` (kg/m³), ``mass`` (``KG``,
+            ``LCG``, ``kxx``, ``kyy``, ``kzz`` in m), ``n_sections`` and ``section_spacing``.
+        """
         m = self._mass_props
         return {"name": self._name, "shape": self._shape.to_dict(), "rho": self._rho,
                 "mass": {k: m[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz")},

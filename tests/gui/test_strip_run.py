@@ -6,7 +6,6 @@ import time
 import numpy as np
 import pytest
 from seasheet.gui import bridge
-from seasheet.gui.stacked import StackedStrip, combine
 from seasheet.gui.worker import RunController
 
 from seasheet import engine
@@ -59,7 +58,7 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
     assert "failed" not in kinds and "cancelled" not in kinds
     # the curves are the engine's numbers for these conditions, parts joined in order
     res = w.strip
-    assert isinstance(res, StackedStrip)
+    assert isinstance(res, engine.StripResult)  # the parts joined by engine.concat_results
     np.testing.assert_allclose(res.wavelength_ratios, [0.5, 1.0, 1.5])
     x, y = w.tabs["Coefficients"].data("A33", "strip")
     np.testing.assert_allclose(x, [0.5, 1.0, 1.5])
@@ -81,18 +80,18 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
 
 @needs_strip
 def test_parts_join_to_the_single_run(make_window, qtbot, cell, small):
-    """StackedStrip over two parts equals one engine run over all wavelengths (the same numbers)."""
+    """Two parts joined by engine.concat_results equal one engine run over all wavelengths (the same numbers)."""
     w = make_window(parts=2)
     small(w)
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
         w.run_strip()
-    one = engine.solve_strip(w._run_hull, w.strip_conditions, w.inputs()[2])
+    one = engine.solve_strip(w._run_hull, w.strip_conditions, w.inputs()[0].options)
     two = w.strip
     np.testing.assert_allclose(two.added_mass, one.added_mass, rtol=1e-10, atol=1e-12)
     np.testing.assert_allclose(two.rao("exact"), one.rao("exact"), rtol=1e-10, atol=1e-14)
     np.testing.assert_allclose(two.omega_e, one.omega_e, rtol=1e-13)
     np.testing.assert_allclose(two.exciting("nsm"), one.exciting("nsm"), rtol=1e-10, atol=1e-12)
-    assert combine([one]) is one
+    assert bridge.combine_strip([one]) is one and bridge.combine_strip([None]) is None
 
 
 def test_cancel_stops_at_the_next_yield(qtbot):
@@ -164,11 +163,6 @@ def test_a_failing_run_keeps_the_previous_results(make_window, qtbot, monkeypatc
 @needs_strip
 def test_export_workbook_and_read_back(make_window, qtbot, tmp_path, cell, small):
     openpyxl = pytest.importorskip("openpyxl")
-    try:
-        bridge.report_module()
-        bridge._report_fn("xlsx")
-    except bridge.Unavailable as exc:
-        pytest.skip(str(exc))
     w = make_window(parts=1)
     small(w)
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
@@ -184,7 +178,8 @@ def test_export_workbook_and_read_back(make_window, qtbot, tmp_path, cell, small
     # the strip heave added mass and the formula A33 at λ/L 1.0 are in the workbook as computed
     a33_strip = float(np.asarray(w.strip.added_mass)[0, 0, 1, 2, 2])
     assert any(abs(v - a33_strip) <= 1e-9 * abs(a33_strip) for v in numbers)
-    fres, _ = bridge.solve_formulas(w.inputs()[0], w.strip_conditions, rho=w.inputs()[3]["rho"])
+    record = w.formula_inputs(w.inputs()[0])
+    fres, _ = bridge.solve_formulas(record.particulars, w.strip_conditions, rho=record.rho)
     a33_f = float(np.asarray(fres.A33).reshape(-1)[1])
     assert any(abs(v - a33_f) <= 1e-9 * abs(a33_f) for v in numbers)
 
@@ -193,15 +188,10 @@ def test_export_json_and_csv_formula_only(window, tmp_path):
     """Without a strip run the report carries the formula results; JSON read back equals them."""
     import json
 
-    try:
-        bridge._report_fn("json")
-        bridge._report_fn("csv")
-    except bridge.Unavailable as exc:
-        pytest.skip(str(exc))
     out = window.export("json", tmp_path / "r.json")
     doc = json.loads(out.read_text(encoding="utf-8"))
-    part, cond, _o, extras, _p = window.inputs()
-    fres, _ = bridge.solve_formulas(part, cond, rho=extras["rho"])
+    record = window.formula_inputs(window.inputs()[0])
+    fres, _ = bridge.solve_formulas(record.particulars, record.conditions, rho=record.rho)
     want = np.asarray(fres.A33).reshape(-1)
 
     def numbers(o):

@@ -32,9 +32,9 @@ import statistics
 import time
 
 import numpy as np
-from seasheet.engine.farfield import steady as steady_mod
 
 from seasheet import engine
+from seasheet.engine.farfield import steady as steady_mod
 
 
 def _cases():
@@ -62,6 +62,7 @@ def _nd(all_forces):
 
 def tables():
     from scipy.integrate import quad
+
     from seasheet.engine.farfield import FarFieldOptions
 
     mw = engine.example_hull("modified-wigley")

@@ -26,6 +26,7 @@ import time
 import numba
 import numpy as np
 from scipy import special
+
 from seasheet.engine.bem2d.green import exp_e1
 from seasheet.engine.constants import G
 

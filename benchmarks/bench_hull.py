@@ -12,9 +12,8 @@ import statistics
 import time
 from pathlib import Path
 
-from seasheet.engine.model import Particulars
-
 from seasheet import engine
+from seasheet.engine.model import Particulars
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -20,9 +20,9 @@ import sys
 import time
 
 import numpy as np
-from seasheet.engine.bem2d import kochin
 
 from seasheet import engine
+from seasheet.engine.bem2d import kochin
 
 LRS = [1e-4, 2e-4, 5e-4, 1e-3, 2e-3, 3e-3, 5e-3, 1e-2, 2e-2, 5e-2]
 

@@ -22,8 +22,8 @@ import statistics
 import time
 
 import numpy as np
-import seasheet.engine.pipeline as pipeline
 
+import seasheet.engine.pipeline as pipeline
 from seasheet import engine
 
 

@@ -187,9 +187,8 @@ def _say(args, text: str) -> None:
 
 def _load(args):
     """(hull, project conditions or None, project options or None, source text)."""
-    from seasheet.engine.hull import load_project
-
     from seasheet import engine
+    from seasheet.engine.hull import load_project
 
     mass = {k: getattr(args, k) for k in ("KG", "GM", "LCG", "kxx", "kyy", "kzz", "rho") if getattr(args, k) is not None}
     _offsets_only(args, ("x_positive", "x_origin", "draft", "length"))
@@ -265,9 +264,8 @@ def _as_options(args, pairs):
     """Re-raise an engine InputError with its fields named by the options given (``field -> option``)."""
     import contextlib
 
-    from seasheet.engine.errors import Problem
-
     from seasheet import engine
+    from seasheet.engine.errors import Problem
 
     @contextlib.contextmanager
     def renamed():
@@ -329,9 +327,8 @@ def _options(args, project_opts):
 
 
 def _check_outputs(args):
-    from seasheet.engine.report import check_target
-
     from seasheet import engine
+    from seasheet.engine.report import check_target
 
     prob = engine.errors.Problems()
     seen = {}
@@ -365,9 +362,8 @@ def _check_text(args) -> None:
 
 
 def _run(args, argv) -> int:
-    from seasheet.engine import report
-
     from seasheet import engine
+    from seasheet.engine import report
 
     _check_text(args)
     _check_outputs(args)  # before any long computation

@@ -12,9 +12,9 @@ import math
 import warnings
 
 import numpy as np
-from seasheet.engine import comparison, inputs, pipeline, variables
 
 from seasheet import engine
+from seasheet.engine import comparison, inputs, pipeline, variables
 
 
 def available(name: str) -> bool:

@@ -51,6 +51,7 @@ def own_waterline_scattering(hull, cmp):
     stations. Returns E3S/(ρgζ_aBL), E5S/(ρgζ_aBL²) in the engine convention on the comparison grid.
     """
     from scipy.integrate import simpson
+
     from seasheet.engine.formulas.froude_krylov import beam_factor
     from seasheet.engine.formulas.scattering import f_scattering
 

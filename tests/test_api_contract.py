@@ -16,9 +16,9 @@ import warnings
 
 import numpy as np
 import pytest
-from seasheet.engine import constants
 
 from seasheet import engine
+from seasheet.engine import constants
 
 OPTS = engine.StripOptions(n_panels=10)
 

@@ -4,13 +4,13 @@ import math
 
 import numpy as np
 import pytest
+
+from seasheet import engine
 from seasheet.engine import constants
 from seasheet.engine.bem2d import Section, solve_batch, solve_section
 from seasheet.engine.bem2d.influence import rankine_segment, wave_fc_fs, wave_geometry
 from seasheet.engine.bem2d.kochin import diffraction_sources, panel_exp_integrals
 from seasheet.engine.geometry import PanelSet
-
-from seasheet import engine
 
 G = constants.G
 

@@ -2,8 +2,9 @@
 
 import numpy as np
 import pytest
-import seasheet.engine.bem2d.influence as influence
 from scipy import integrate, special
+
+import seasheet.engine.bem2d.influence as influence
 from seasheet.engine.bem2d.influence import rankine_segment, wave_fc_fs, wave_geometry
 from seasheet.engine.bem2d.kochin import panel_exp_integrals, panel_normal_exp
 

@@ -16,6 +16,7 @@ used). The series is converged to about 1e-4 (checked below by halving M).
 
 import numpy as np
 import pytest
+
 from seasheet.engine import constants
 from seasheet.engine.bem2d import Section, solve_section
 

@@ -10,11 +10,11 @@ import warnings
 import numpy as np
 import openpyxl
 import pytest
-from seasheet.engine import cli, report
-from seasheet.engine.model import Progress
 from test_report_excel import XLSX_REL, FakeStrip, _columns
 
 from seasheet import engine
+from seasheet.engine import cli, report
+from seasheet.engine.model import Progress
 
 SMALL_STRIP = ["--sections", "20", "--panels", "12"]
 

@@ -12,10 +12,10 @@ import dataclasses
 
 import numpy as np
 import pytest
-from seasheet.engine.farfield import FarFieldOptions, KochinInputs, steady_forces_all
-from seasheet.engine.farfield.steady import tail_grid, tail_terms
 
 from seasheet import engine
+from seasheet.engine.farfield import FarFieldOptions, KochinInputs, steady_forces_all
+from seasheet.engine.farfield.steady import tail_grid, tail_terms
 
 OPTS = engine.StripOptions(n_panels=10)
 SWEEP = engine.Conditions(froude=[0.0, 0.15, 0.3], headings_deg=[180.0, 110.0, 30.0],

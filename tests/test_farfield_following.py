@@ -17,9 +17,9 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad_vec
-from seasheet.engine.farfield import FarFieldOptions, KochinInputs, steady_forces
 
 from seasheet import engine
+from seasheet.engine.farfield import FarFieldOptions, KochinInputs, steady_forces
 
 L, B, G = 2.0, 0.3, 9.81
 A = L / 2

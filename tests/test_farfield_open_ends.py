@@ -9,9 +9,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from seasheet.engine.farfield import FarFieldOptions, steady_forces_all
 
 from seasheet import engine
+from seasheet.engine.farfield import FarFieldOptions, steady_forces_all
 
 OPTS = engine.StripOptions(n_panels=10)
 COND = engine.Conditions(froude=[0.0, 0.2], headings_deg=[180.0, 110.0], wavelength_ratios=[0.4, 1.0])

@@ -3,6 +3,7 @@
 import mpmath as mp
 import numpy as np
 import pytest
+
 from seasheet.engine import InputError
 from seasheet.engine.farfield.simpson import SMALL_KH, Panels, simpson_exp, simpson_exp_weights
 

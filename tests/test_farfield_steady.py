@@ -12,6 +12,7 @@ import math
 import numpy as np
 import pytest
 from scipy.integrate import quad_vec
+
 from seasheet.engine import InputError
 from seasheet.engine.farfield import FarFieldOptions, KochinInputs, steady_forces
 from seasheet.engine.farfield.kochin3d import kochin_functions, source_strengths

@@ -9,6 +9,7 @@ their x-integrals.
 import numpy as np
 import pytest
 from scipy.integrate import quad
+
 from seasheet.engine.farfield.steady import fourier_coefficients, tail_sums
 
 GX, GW = np.polynomial.legendre.leggauss(300)  # exact to round-off for |k| ≤ 130 here

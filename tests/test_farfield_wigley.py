@@ -7,10 +7,10 @@ import dataclasses
 import numpy as np
 import pytest
 from scipy.integrate import quad
-from seasheet.engine.farfield import FarFieldOptions, kochin_functions
-from seasheet.engine.farfield.steady import steady_forces_all
 
 from seasheet import engine
+from seasheet.engine.farfield import FarFieldOptions, kochin_functions
+from seasheet.engine.farfield.steady import steady_forces_all
 
 LAM = np.array([0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.85, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4, 1.5, 1.6, 1.8, 2.0, 2.2,
                 2.5, 3.0])

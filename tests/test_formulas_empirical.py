@@ -10,9 +10,9 @@ import warnings
 import mpmath as mp
 import numpy as np
 import pytest
-from seasheet.engine.formulas import empirical as emp
 
 from seasheet import engine
+from seasheet.engine.formulas import empirical as emp
 
 # S-175-like container ship (ITTC S-175: L 175 m, B 25.4 m, d 9.5 m, Cb 0.572), k_yy = 0.25 L
 SHIP = dict(L=175.0, B=25.4, d=9.5, Cb=0.572, Cw=0.7, xf=-2.0, OG=0.0, GML=200.0, kyy=43.75)

@@ -6,9 +6,9 @@ import warnings
 import mpmath as mp
 import numpy as np
 import pytest
-from seasheet.engine.formulas import radiation as rad
 
 from seasheet import engine
+from seasheet.engine.formulas import radiation as rad
 
 # source: THEORY.md "Hulls used in the checks" / seed 001 Fig. 5 (modified Wigley)
 WIGLEY = dict(L=2.0, B=0.3, d=0.125, Cb=0.56073, Cw=0.69333, xf=0.0, OG=0.0404, GML=2.05199, kyy=0.496)

@@ -5,10 +5,10 @@ import warnings
 
 import numpy as np
 import pytest
-from seasheet.engine.formulas import rao as rao_mod
-from seasheet.engine.formulas import restoring as rest_mod
 
 from seasheet import engine
+from seasheet.engine.formulas import rao as rao_mod
+from seasheet.engine.formulas import restoring as rest_mod
 
 WIGLEY = dict(L=2.0, B=0.3, d=0.125, Cb=0.56073, Cw=0.69333, xf=0.0, OG=0.0404, GML=2.05199, kyy=0.496)
 

@@ -6,10 +6,10 @@ import warnings
 import mpmath as mp
 import numpy as np
 import pytest
-from seasheet.engine.formulas import froude_krylov as fk
-from seasheet.engine.formulas import scattering as sc
 
 from seasheet import engine
+from seasheet.engine.formulas import froude_krylov as fk
+from seasheet.engine.formulas import scattering as sc
 
 # a Wigley-like hull with the LCF off G, to exercise the phase e^{-i k̄_l x̄_f} (seed 000 (4.10))
 HULL = dict(L=2.0, B=0.3, d=0.125, Cb=0.56073, Cw=0.69333, xf=0.03, OG=0.0404, LCG=0.0, GML=2.05199, kyy=0.496)

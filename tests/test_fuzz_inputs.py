@@ -9,10 +9,10 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from seasheet.engine import limits
-from seasheet.engine.model import Particulars
 
 from seasheet import engine
+from seasheet.engine import limits
+from seasheet.engine.model import Particulars
 
 SETTINGS = settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 
@@ -198,8 +198,9 @@ def test_control_characters_and_formula_prefixes_in_the_workbook(tmp_path, title
     import dataclasses
 
     import openpyxl
-    from seasheet.engine import report
     from test_report_excel import fake_content
+
+    from seasheet.engine import report
 
     content = dataclasses.replace(fake_content(n_wl=3)[0], title=prefix + title, hull_name=prefix + name)
     path = report.write_excel(tmp_path / "r.xlsx", content)
@@ -229,6 +230,7 @@ def test_ragged_and_semicolon_csv(tmp_path, body, sep):
 
 def _s175_xlsx(path, formula_rows=()):
     import openpyxl
+
     from seasheet.engine.hull.offsets import s175_path
 
     lines = s175_path().read_text(encoding="utf-8").splitlines()

@@ -14,10 +14,11 @@ from pathlib import Path
 import mpmath
 import numpy as np
 import pytest
-import seasheet.engine.bem2d.green as green
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy import integrate
+
+import seasheet.engine.bem2d.green as green
 from seasheet.engine import InputError
 from seasheet.engine.bem2d.green import exp_e1
 

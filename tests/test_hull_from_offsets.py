@@ -5,9 +5,9 @@ import math
 
 import numpy as np
 import pytest
-from seasheet.engine.hull.offsets import s175_path
 
 from seasheet import engine
+from seasheet.engine.hull.offsets import s175_path
 
 
 def _file_points(path):

@@ -7,9 +7,9 @@ only thresholds are the documented ones (GM < 0, |LCG − LCB| > 0.1 % of L).
 from __future__ import annotations
 
 import pytest
-from seasheet.engine.hull.hull import LCG_LCB_TOL
 
 from seasheet import engine
+from seasheet.engine.hull.hull import LCG_LCB_TOL
 
 
 def _has(hull, text):

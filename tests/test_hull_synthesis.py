@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 from scipy.integrate import simpson
-from seasheet.engine.model import Particulars
 
 from seasheet import engine
+from seasheet.engine.model import Particulars
 
 CASES = [(cb, cw, lcf) for cb in (0.5, 0.6, 0.7, 0.85) for cw in (cb + 0.01, 0.5 * (cb + 0.95), 0.95)
          for lcf in (-0.02, 0.0, 0.015)]

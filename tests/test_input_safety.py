@@ -14,10 +14,10 @@ import sys
 import threading
 
 import pytest
-from seasheet.engine import cli, limits, report
-from seasheet.engine.hull.offsets import OffsetShape, s175_path
 
 from seasheet import engine
+from seasheet.engine import cli, limits, report
+from seasheet.engine.hull.offsets import OffsetShape, s175_path
 
 
 def _run(capsys, *argv):
@@ -374,6 +374,7 @@ def test_d4_self_crossing_check_is_chunked():
     import tracemalloc
 
     import numpy as np
+
     from seasheet.engine.hull.validate import self_intersects
 
     n = limits.MAX_POINTS_PER_SECTION

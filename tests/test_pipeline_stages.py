@@ -14,11 +14,11 @@ import warnings
 
 import numpy as np
 import pytest
+
 import seasheet.engine.pipeline as pipeline
+from seasheet import engine
 from seasheet.engine.bem2d import solve_batch
 from seasheet.engine.strip import radiation
-
-from seasheet import engine
 
 OPTS = engine.StripOptions(n_panels=8)
 

@@ -5,9 +5,9 @@ import os
 
 import numpy as np
 import pytest
-from seasheet.engine.model import Particulars
 
 from seasheet import engine
+from seasheet.engine.model import Particulars
 
 
 def _same_hull(a, b):

@@ -5,11 +5,11 @@ from __future__ import annotations
 import os
 
 import pytest
-from seasheet.engine import report
-from seasheet.engine.report import atomic
 from test_report_excel import fake_content
 
 from seasheet import engine
+from seasheet.engine import report
+from seasheet.engine.report import atomic
 
 
 def _listing(folder):

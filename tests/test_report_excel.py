@@ -13,12 +13,12 @@ import types
 import numpy as np
 import openpyxl
 import pytest
+
+from seasheet import engine
 from seasheet.engine import report
 from seasheet.engine.formulas.result import FormulaResult
 from seasheet.engine.report import excel
 from seasheet.engine.results import ConditionGrid, SteadyResult, StripResult
-
-from seasheet import engine
 
 # ------------------------------------------------------------------------------ stand-in results
 

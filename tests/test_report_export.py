@@ -7,8 +7,9 @@ import math
 
 import numpy as np
 import pytest
-from seasheet.engine import report
 from test_report_excel import fake_content  # the stand-in results (same folder)
+
+from seasheet.engine import report
 
 
 def _same(got, want):

@@ -10,10 +10,10 @@ import subprocess
 import warnings
 
 import pytest
-from seasheet.engine import report
 from test_report_excel import fake_content
 
 from seasheet import engine
+from seasheet.engine import report
 
 SOFFICE = shutil.which("soffice") or shutil.which("libreoffice")
 pytestmark = pytest.mark.skipif(SOFFICE is None, reason="LibreOffice (soffice/libreoffice) is not installed")

@@ -8,9 +8,9 @@ import warnings
 
 import numpy as np
 import pytest
-from seasheet.engine import dataset, variables
 
 from seasheet import engine
+from seasheet.engine import dataset, variables
 
 
 @pytest.fixture(scope="module")

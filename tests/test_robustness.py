@@ -425,6 +425,7 @@ def test_panel_exp_integrals_short_waves_underflow_cleanly():
     # underflows and (e^{wD} − 1)/(wD) overflowed, 0·∞ → NaN and RuntimeWarnings. Reference: the closed
     # forms f = D e^{c0} φ1(wD), g = D e^{c0} (η0 φ1 + Δη φ2), h likewise, evaluated in mpmath (dps 30)
     import mpmath as mp
+
     from seasheet.engine.bem2d.kochin import panel_exp_integrals
 
     mp.mp.dps = 30

@@ -11,10 +11,10 @@ import math
 
 import numpy as np
 import pytest
-from seasheet.engine.bem2d import solve_batch
-from seasheet.engine.strip import exciting, radiation, section_data
 
 from seasheet import engine
+from seasheet.engine.bem2d import solve_batch
+from seasheet.engine.strip import exciting, radiation, section_data
 
 LONG = [40.0, 80.0]
 

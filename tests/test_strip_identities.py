@@ -5,10 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from seasheet.engine.bem2d import solve_batch
-from seasheet.engine.strip import radiation, section_data
 
 from seasheet import engine
+from seasheet.engine.bem2d import solve_batch
+from seasheet.engine.strip import radiation, section_data
 
 
 @pytest.fixture(scope="module")

@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import seasheet.engine.farfield as farfield
 
+import seasheet.engine.farfield as farfield
 from seasheet import engine
 
 

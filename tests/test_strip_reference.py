@@ -14,11 +14,11 @@ import types
 
 import numpy as np
 import pytest
-import seasheet.engine.pipeline as pipeline
 from scipy import special
-from seasheet.engine.strip import radiation, section_data
 
+import seasheet.engine.pipeline as pipeline
 from seasheet import engine
+from seasheet.engine.strip import radiation, section_data
 
 # --------------------------------------------------------------------------------------------------
 # a plain reference 2D solver (fulfils the solve_batch contract for phi, phi7c, phi7s)

@@ -8,12 +8,12 @@ import types
 
 import numpy as np
 import pytest
+
 import seasheet.engine.pipeline as pipeline
+from seasheet import engine
 from seasheet.engine.strip import encounter as enc
 from seasheet.engine.strip import restoring, section_data, simpson_weights, to_g
 from seasheet.engine.strip.motions import solve_motions, system_matrix
-
-from seasheet import engine
 
 
 def test_simpson_weights_exact_for_quadratics_unequal_and_cubics_equal():

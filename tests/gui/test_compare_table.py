@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
-from seasheet.gui import bridge, curves
 
 from seasheet import engine
+from seasheet.gui import bridge, curves
 
 pytestmark = pytest.mark.gui
 

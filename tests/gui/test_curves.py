@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+
 from seasheet.gui import curves
 from seasheet.gui.models import format_list, parse_float, parse_list, tsv_block
 from seasheet.gui.offsets_models import _grid_to_points

@@ -103,6 +103,7 @@ def test_grid_bad_cell_is_marked(window):
     window.v_grid.paste("abc\n")
     assert any("not a number" in p for p in window.offsets_problems())
     from PySide6.QtCore import Qt
+
     from seasheet.gui.models import INVALID
 
     assert window.m_grid.data(window.m_grid.index(2, 3), Qt.BackgroundRole).color() == INVALID

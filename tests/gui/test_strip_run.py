@@ -5,10 +5,10 @@ import time
 
 import numpy as np
 import pytest
-from seasheet.gui import bridge
-from seasheet.gui.worker import RunController
 
 from seasheet import engine
+from seasheet.gui import bridge
+from seasheet.gui.worker import RunController
 
 pytestmark = pytest.mark.gui
 

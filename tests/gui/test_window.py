@@ -4,10 +4,10 @@ import math
 
 import numpy as np
 import pytest
-from seasheet.gui import bridge
-from seasheet.gui.widgets import CONVENTIONS_HTML
 
 from seasheet import engine
+from seasheet.gui import bridge
+from seasheet.gui.widgets import CONVENTIONS_HTML
 
 pytestmark = pytest.mark.gui
 
@@ -186,6 +186,7 @@ def test_legend_click_toggles_a_series(window):
 
 def test_context_menu_svg_exporter_is_registered(window, tmp_path):
     import pyqtgraph as pg
+
     from seasheet.gui.plots import QtSVGExporter
 
     assert QtSVGExporter in pg.exporters.listExporters()

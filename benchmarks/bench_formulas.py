@@ -25,7 +25,7 @@ def main():
     cases = {
         "1e5 = 10 Fn x 25 β x 400 λ/L": engine.Conditions(
             np.linspace(0.0, 0.3, 10), np.linspace(90.0, 180.0, 25), np.linspace(0.3, 3.0, 400)),
-        "1e5 = 1 Fn x 1 β x 100000 λ/L": engine.Conditions(0.15, 180.0, np.linspace(0.3, 3.0, 100_000)),
+        "1e5 = 50 Fn x 1 β x 2000 λ/L": engine.Conditions(np.linspace(0.0, 0.3, 50), 180.0, np.linspace(0.3, 3.0, 2000)),
         "GUI curve: 1 x 1 x 200": engine.Conditions(0.15, 180.0, np.linspace(0.3, 3.0, 200)),
     }
     print(f"python {platform.python_version()}, numpy {np.__version__}, {platform.processor() or platform.machine()}")

@@ -248,15 +248,33 @@ TABS: dict[str, tuple[PlotSpec, ...]] = {
 }
 
 
+_FORMULA_AR: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _formula_values(series: Series, fres):
+    """(values, notes) of one formula curve: the labelled arrays without the empirical added resistance
+    (made once per result), and that resistance only when a curve asks for it (made once per method)."""
+    if series.variable != "formula_added_resistance":
+        if fres not in _DATASETS:
+            _DATASETS[fres] = fres.labelled(added_resistance=False)
+        ds = _DATASETS[fres]
+        return series.values(ds), ds.attrs.get("notes", ())
+    method = dict(series.sel)["resistance_method"]
+    per = _FORMULA_AR.setdefault(fres, {})
+    if method not in per:
+        per[method] = fres.added_resistance_with_notes(method)
+    return per[method]
+
+
 def formula_series(series: Series, fres, n: int, notes: list | None = None):
-    """The formula curve (n,) from the formula result's dataset; the dataset's notes (the formulas' and the
-    empirical added resistance's range notes) are appended to ``notes``."""
-    ds = dataset_of(fres)
+    """The formula curve (n,) from the formula result's labelled arrays; the notes that come with them
+    (the formulas' and the empirical added resistance's range notes) are appended to ``notes``."""
+    values, extra = _formula_values(series, fres)
     if notes is not None:
-        for t in ds.attrs.get("notes", ()):
+        for t in extra:
             if t not in notes:
                 notes.append(t)
-    return _flat(series.values(ds), n)
+    return _flat(values, n)
 
 
 def strip_series(series: Series, sres, i: int, j: int):

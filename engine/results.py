@@ -334,48 +334,14 @@ class StripResult:
         Seed 001 (146)-(151), through the pure function engine.farfield.steady_forces, which caches once on
         the far-field inputs. The result itself does not change.
         """
-        from .farfield import FarFieldOptions, steady_forces
+        from .farfield.of_strip import strip_steady  # the far field computes; this record only delegates
 
-        self._method(method, STEADY_METHODS)
-        if motion not in MOTIONS:
-            raise InputError.single("motion", motion, "'free' or 'fixed'")
-        if options is not None and not isinstance(options, FarFieldOptions):
-            raise InputError.single("options", options, "an engine.farfield.FarFieldOptions or None")
-        names = ("added_resistance", "sway_force", "yaw_moment")
-        if self._parts:  # each condition's steady force is independent of the others (docs/farfield.md)
-            sub = [p.steady(method, motion, options) for p in self._parts]
-            vals = {n: np.concatenate([getattr(s, n) for s in sub], axis=2) for n in names}
-            notes = tuple(dict.fromkeys(n for s in sub for n in s.notes))
-        else:
-            out = steady_forces(self.kochin_inputs, method, motion, self.rho, options=options)
-            vals = {n: np.asarray(getattr(out, n), float).reshape(self.shape).copy() for n in names}
-            notes = tuple(f"steady forces ({method}, {motion}): {n}" for n in getattr(out, "notes", ()))
-        return SteadyResult(method=method, motion=motion, notes=notes, failures=self._steady_failures(vals),
-                            **vals)
+        return strip_steady(self, method, motion, options)
 
-    def _steady_failures(self, vals) -> tuple:
-        """Conditions whose motions are solved but whose steady forces are NaN, with the reason."""
-        from .farfield.steady import LAMBDA_MIN
-
-        bad = np.zeros(self.shape, bool)
-        for v in vals.values():
-            bad |= ~np.isfinite(v)
-        bad &= ~self._a["failed"]
-        omega_e = self._grid.omega_e
-        tau = self.speed[:, None, None] * omega_e / self.g
-        out = []
-        for i in map(tuple, np.argwhere(bad)):
-            if omega_e[i] == 0:
-                why = "encounter frequency ω = 0 (Note 1 (N.4)), where seed 001 (146)-(148) are singular"
-            elif abs(abs(tau[i]) - 0.25) <= 1e-9:
-                why = "|τ| = U|ω|/g = 1/4, where seed 001 (146)-(148) are singular"
-            elif self._grid.wavelength_ratios[i[2]] < LAMBDA_MIN:
-                why = (f"λ/L below {LAMBDA_MIN:g}: the far-field quadrature would need O(k0·L) nodes and no "
-                       "strip discretisation resolves such a wave")
-            else:
-                why = "the far field returned no value"
-            out.append((tuple(int(v) for v in i), f"steady forces only (motions are solved): {why}"))
-        return tuple(out)
+    @property
+    def parts(self) -> tuple:
+        """The runs :func:`concat_results` joined into this one (empty for a single run)."""
+        return self._parts
 
     def added_resistance(self, method="exact", motion="free", options=None) -> np.ndarray:
         """Added resistance per ζ_a², N/m², positive opposing forward motion, seed 001 (146)-(151).

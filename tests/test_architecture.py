@@ -80,3 +80,14 @@ def test_the_door_check_sees_every_form_of_import(tmp_path):
     clean = tmp_path / "clean.py"
     clean.write_text("from . import bridge\nfrom seasheet.gui import curves\nimport seasheet\n", encoding="utf-8")
     assert _engine_imports(clean) == []
+
+
+def test_records_load_nothing_that_computes():
+    # issue 11: a result record imports no solver, far field or formula module; it delegates its steady
+    # forces to engine.farfield.of_strip when asked (docs/results.md, Immutability)
+    code = ("import sys; import seasheet.engine.results, seasheet.engine.formulas.result, seasheet.engine.model, "
+            "seasheet.engine.variables, seasheet.engine.dataset, seasheet.engine.hull.project; "
+            "print(sorted(m for m in sys.modules if m.startswith(('seasheet.engine.farfield', "
+            "'seasheet.engine.bem2d', 'seasheet.engine.strip', 'seasheet.engine.pipeline'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]", out.stdout

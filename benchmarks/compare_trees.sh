@@ -14,7 +14,7 @@ for rep in $(seq 1 "$reps"); do
   while read -r name cmd; do
     for side in before after; do
       tree=$old; [ "$side" = after ] && tree=$new
-      echo "## $name $side $rep $(date -u +%H:%M:%S) load $(cut -d' ' -f1 /proc/loadavg)" >> "$out/log.txt"
+      echo "## $name $side $rep $(date -u +%H:%M:%S) load $(cut -d' ' -f1 /proc/loadavg)" >> "$out/sequence"
       run "$tree" "$cmd" > "$out/$name.$side.$rep.txt" 2>&1
     done
   done <<'LIST'

@@ -404,10 +404,35 @@ def synthesise(plan: StripPlan, sections: SectionSolutions) -> Synthesis:
 # stage 4: assemble
 
 
+# sway, roll, yaw: the DOFs that change sign under the port-starboard mirror y -> -y
+_ANTISYMMETRIC = [1, 3, 5]
+SYMMETRY_NOTE = ("sway, roll and yaw are 0 by symmetry in head and following seas (β = 0°, 180°): the hull is "
+                 "port-starboard symmetric and so is the wave, so these forces and motions vanish; they are set to "
+                 "exactly 0 there (the solver leaves round-off near 1e-16 of the heave values)")
+
+
+def zero_by_symmetry(arrays: dict, beta: np.ndarray, failed: np.ndarray) -> bool:
+    """Set the antisymmetric DOFs (sway, roll, yaw) of the wave forces and motions to exactly 0 where
+    sin β = 0 (head and following seas) and the condition is solved, in place; True when any is such.
+
+    A strip hull is port-starboard symmetric (each section is a mirrored half contour), and at β = 0°,
+    180° the incident wave is symmetric too, so the antisymmetric forces vanish and the antisymmetric
+    motion equations, uncoupled from the symmetric ones, have the zero solution (seed 001 (111)-(115)).
+    """
+    sym = (np.abs(np.sin(beta)) < 1e-12) & ~failed  # (n_c,): a failed condition stays NaN
+    if not np.any(sym):
+        return False
+    for name in ("froude_krylov", "froude_krylov_o", "froude_krylov_ends", "froude_krylov_ends_o", "exciting",
+                 "exciting_o", "rao", "rao_o"):
+        a = arrays[name]
+        a[np.ix_(np.flatnonzero(sym), *[range(n) for n in a.shape[1:-1]], _ANTISYMMETRIC)] = 0.0
+    return True
+
+
 def assemble(plan: StripPlan, sections: SectionSolutions, synthesis: Synthesis) -> StripResult:
-    """The :class:`engine.results.StripResult` of a run from its three stages (no computation): the
-    per-condition arrays about G and O, methods stacked in the order of ``exciting.METHODS``, and the
-    notes and failures, complete."""
+    """The :class:`engine.results.StripResult` of a run from its three stages: the per-condition arrays
+    about G and O, methods stacked in the order of ``exciting.METHODS``, the antisymmetric DOFs that vanish
+    by symmetry set to 0 (:func:`zero_by_symmetry`), and the notes and failures, complete."""
     hs, syn, R = plan.hydrostatics, synthesis, synthesis.transfer
     stack = lambda d: np.stack([d[m] for m in exciting.METHODS], axis=-2)  # noqa: E731  (n_c, 3, 6)
     arrays = dict(added_mass=syn.added_mass, damping=syn.damping, added_mass_o=syn.added_mass_o,
@@ -416,10 +441,11 @@ def assemble(plan: StripPlan, sections: SectionSolutions, synthesis: Synthesis) 
                   exciting=stack(syn.exciting_g), exciting_o=stack(syn.exciting_o), rao=stack(syn.rao_g),
                   rao_o=stack(syn.rao_o), kochin=sections.kochin, kochin7=sections.kochin7,
                   kochin7_nsm=sections.kochin7_nsm, failed=syn.failed)
+    notes = plan.notes + ((SYMMETRY_NOTE,) if zero_by_symmetry(arrays, plan.beta, syn.failed) else ())
     scalars = dict(rho=plan.rho, B=float(plan.particulars.B), mass=syn.mass, volume=float(hs.volume),
                    waterplane_area=float(hs.waterplane_area), section_x=plan.sec.x)
     return StripResult(plan.grid, arrays, syn.restoring, scalars, particulars=plan.particulars,
-                       options=plan.options, notes=plan.notes, failures=syn.failures)
+                       options=plan.options, notes=notes, failures=syn.failures)
 
 
 # --------------------------------------------------------------------------------------------------

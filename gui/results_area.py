@@ -237,6 +237,7 @@ class ResultsArea:
                 part = {"abs": "|·|", "phase": "phase °", "real": "Re", "imag": "Im"}[cmode] if spec.complex_ else ""
                 ylabels[spec.key] = (f"{part} {unit_nd if nondim else unit_si}".strip(), "")
                 has_f = has_s = False
+                zero_s = True  # every strip curve drawn is exactly 0 (sway, roll, yaw in head seas: by symmetry)
                 for s in spec.series:
                     x = y = None
                     if s.side == curves.FORM and fx is not None:
@@ -254,6 +255,7 @@ class ResultsArea:
                             y = curves.complex_part(y, cmode)
                             x = sx
                             has_s = has_s or bool(np.isfinite(y).any())
+                            zero_s = zero_s and bool(np.all(y[np.isfinite(y)] == 0))
                         else:
                             y = None
                     tab.set_series(spec.key, s.label, x, y)
@@ -262,6 +264,8 @@ class ResultsArea:
                     notes.append("formula: not available yet" if self.formula is None else "formula: n/a")
                 if any(s.side == curves.STRIP for s in spec.series) and not has_s:
                     notes.append(self._strip_note())
+                elif has_s and zero_s:
+                    notes.append("strip: 0 by symmetry (head or following seas on a port-starboard symmetric hull)")
                 tab.set_note(spec.key, "; ".join(notes))
             tab.set_axes(xlab, xunit, ylabels)
             tab.settle()

@@ -250,8 +250,13 @@ def test_strip_result_passes_far_field_options(wigley_run):
     # the same as calling the far field directly with those options
     direct = steady_forces(r.kochin_inputs, "exact", "fixed", r.rho, options=cut)
     np.testing.assert_array_equal(Rc, direct.added_resistance.reshape(r.shape))
-    np.testing.assert_array_equal(Yc, direct.sway_force.reshape(r.shape))
-    np.testing.assert_array_equal(Nc, direct.yaw_moment.reshape(r.shape))
+    # sway force and yaw moment as well, except in head/following seas (β = 0° here), where they are 0 by
+    # symmetry and the quadrature's round-off (below 1e-9 of R) is not reported
+    head = np.abs(np.sin(np.radians(r.headings_deg))) < 1e-12
+    np.testing.assert_array_equal(Yc[:, ~head], direct.sway_force.reshape(r.shape)[:, ~head])
+    np.testing.assert_array_equal(Nc[:, ~head], direct.yaw_moment.reshape(r.shape)[:, ~head])
+    assert np.all(Yc[:, head] == 0) and np.all(Nc[:, head] == 0)
+    assert np.all(np.abs(direct.sway_force.reshape(r.shape)[:, head]) <= 1e-9 * np.abs(Rc).max())
     # and different from the default at U > 0 (the cut-off drops the short longitudinal waves)
     assert np.abs(Rc - base).max() > 1e-4 * np.abs(base).max()
     assert any("cutoff" in n for n in r.steady("exact", "fixed", options=cut).notes)

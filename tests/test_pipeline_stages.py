@@ -185,11 +185,17 @@ def test_the_stages_compose_to_iter_strip(small_hull):
     for m in ("exact", "nsm", "stf"):
         np.testing.assert_array_equal(res.rao(m), ref.rao(m))
         np.testing.assert_array_equal(res.exciting(m), ref.exciting(m))
-        np.testing.assert_array_equal(res.rao(m), syn.rao_g[m].reshape(plan.shape + (6,)))
+        raw = syn.rao_g[m].reshape(plan.shape + (6,))
+        # β = 150°: assemble passes the motions through; β = 0°: sway, roll, yaw are 0 by symmetry, the
+        # solver's values there are round-off (below 1e-12 of the largest motion)
+        np.testing.assert_array_equal(res.rao(m)[:, 1], raw[:, 1])
+        np.testing.assert_array_equal(res.rao(m)[:, 0][..., [0, 2, 4]], raw[:, 0][..., [0, 2, 4]])
+        assert np.all(res.rao(m)[:, 0][..., [1, 3, 5]] == 0)
+        assert np.all(np.abs(raw[:, 0][..., [1, 3, 5]]) <= 1e-12 * np.abs(raw).max())
     for name in ("added_mass", "damping", "omega_e", "froude_krylov", "restoring"):
         np.testing.assert_array_equal(getattr(res, name), getattr(ref, name))
     np.testing.assert_array_equal(res.kochin_inputs.kochin_rad, ref.kochin_inputs.kochin_rad)
-    assert res.failures == ref.failures and res.notes == ref.notes == list(plan.notes)
+    assert res.failures == ref.failures and res.notes == ref.notes == list(plan.notes) + [pipeline.SYMMETRY_NOTE]
 
 
 # --------------------------------------------------------------------------------------------------

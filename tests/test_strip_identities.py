@@ -70,3 +70,26 @@ def test_following_seas_regions_complete(hull):
     ok = res.encounter_region != "zero"
     assert np.all(np.isfinite(res.rao()[ok]))
     assert [f[0] for f in res.failures] == [tuple(i) for i in np.argwhere(~ok)]
+
+
+def test_zero_by_symmetry_in_head_and_following_seas():
+    # issue 12 item 2: S-175 head seas showed sway, roll, yaw RAOs near 1e-18 and a steady sway force and yaw
+    # moment near 1e-12, 1e-9. A port-starboard symmetric hull in a symmetric wave (β = 0°, 180°) has none:
+    # they are exactly 0, with a note; at β = 135° they are not
+    import numpy as np
+
+    from seasheet import engine
+    from seasheet.engine import pipeline
+
+    hull = engine.example_hull("s175").with_sections(20)
+    r = engine.solve_strip(hull, engine.Conditions(froude=0.2, headings_deg=[180.0, 135.0, 0.0],
+                                                   wavelength_ratios=[0.8, 1.2]), engine.StripOptions(n_panels=10))
+    for m in ("exact", "nsm", "stf"):
+        lateral = r.rao(m)[..., [1, 3, 5]]
+        assert np.all(lateral[:, [0, 2]] == 0) and np.all(np.abs(lateral[:, 1]) > 0)
+        assert np.all(r.exciting(m)[:, [0, 2]][..., [1, 3, 5]] == 0)
+    for f in (r.sway_force, r.yaw_moment):
+        v = f("exact", "free")
+        assert np.all(v[:, [0, 2]] == 0) and np.all(np.abs(v[:, 1]) > 0)
+    assert pipeline.SYMMETRY_NOTE in r.notes
+    assert np.all(np.abs(r.rao()[:, [0, 2]][..., [0, 2, 4]]) > 0)  # the symmetric DOFs are untouched

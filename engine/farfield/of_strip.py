@@ -38,6 +38,11 @@ def strip_steady(result, method="exact", motion="free", options=None) -> SteadyR
         out = steady_forces(result.kochin_inputs, method, motion, result.rho, options=options)
         vals = {n: np.asarray(getattr(out, n), float).reshape(result.shape).copy() for n in _NAMES}
         notes = tuple(f"steady forces ({method}, {motion}): {n}" for n in out.notes)
+    # a port-starboard symmetric hull in head or following seas has no steady sway force or yaw moment
+    # (the mirror y -> -y maps the flow onto itself); the quadrature leaves round-off there
+    sym = np.abs(np.sin(np.radians(result.headings_deg)))[None, :, None] < 1e-12
+    for n in ("sway_force", "yaw_moment"):
+        vals[n] = np.where(sym & np.isfinite(vals[n]), 0.0, vals[n])
     return SteadyResult(method=method, motion=motion, notes=notes, failures=_failures(result, vals), **vals)
 
 

@@ -236,3 +236,22 @@ def test_close_during_a_real_run(make_window, qtbot, cell, small):
     assert time.perf_counter() - t0 < 30.0  # waits at most for the batch in progress
     assert not w.run_controller().running()
     qtbot.wait(50)
+
+
+@needs_strip
+def test_head_seas_lateral_plots_say_zero_by_symmetry(make_window, qtbot, cell, small):
+    # issue 12 item 2: sway, roll and yaw in head seas are 0 by symmetry and the plot says so
+    w = make_window(parts=1)
+    small(w)
+    cell(w.m_cond, "headings_deg", "180")
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    w.plot_tabs.setCurrentWidget(w.tabs["Motions"])
+    qtbot.waitUntil(lambda: w.tabs["Motions"].built, timeout=10000)
+    w.redraw(all_tabs=True)
+    notes = w.tabs["Motions"]._notes
+    for key in ("sway", "roll", "yaw"):
+        assert "0 by symmetry" in notes[key], (key, notes[key])
+        _x, y = w.tabs["Motions"].data(key, "strip EXACT")
+        assert np.all(np.asarray(y) == 0)
+    assert "0 by symmetry" not in notes["heave"]

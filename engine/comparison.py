@@ -28,6 +28,26 @@ NONDIM_LABELS = {
     "rao_heave": "X3/ζ_a", "rao_pitch": "X5/(k0ζ_a)", "added_resistance": "R_AW/(ρgζ_a²B²/L)",
 }
 
+# The deviation bands, |formula − strip|/|strip| as a fraction: green up to the first, amber up to the second,
+# red beyond. The one definition the GUI's comparison table (gui/widgets.py, through gui/bridge.py) and the
+# Excel report's colours and legends (engine/report/excel.py) read.
+DEVIATION_BANDS = (0.10, 0.30)
+
+
+def deviation_band(dev) -> str:
+    """'green', 'amber' or 'red' for a deviation ``dev`` (a fraction, either sign); 'unknown' for NaN or None."""
+    if dev is None or not math.isfinite(dev):
+        return "unknown"
+    green, amber = DEVIATION_BANDS
+    a = abs(dev)
+    return "green" if a <= green else "amber" if a <= amber else "red"
+
+
+def deviation_legend() -> str:
+    """The bands in words, e.g. 'green within ±10 %, amber ±10-30 %, red beyond'."""
+    green, amber = (f"{100 * b:g}" for b in DEVIATION_BANDS)
+    return f"green within ±{green} %, amber ±{green}-{amber} %, red beyond"
+
 
 @dataclass(frozen=True)
 class Quantity:

@@ -196,6 +196,8 @@ def iter_strip(hull, conditions, options, rho=None):
 # the one table of names, units and seed forms, and engine.compare's pairing, for the plots (gui.curves)
 nondim_factor = variables.nondim_factor
 formula_value = comparison.formula_value
+deviation_band = comparison.deviation_band  # 'green' | 'amber' | 'red' | 'unknown': the one set of bands
+deviation_legend = comparison.deviation_legend
 plain_scale = comparison.plain_scale
 # the engine's one loop over a run's generator (progress, cancel), for the worker (gui.worker)
 drive = pipeline.drive

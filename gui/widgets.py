@@ -24,7 +24,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
-from . import curves
+from . import bridge, curves
 from .models import tsv_block
 
 
@@ -155,16 +155,13 @@ class HullView(QWidget):
             self.table.setItem(r, 1, QTableWidgetItem(f"{v:.6g}" if isinstance(v, float) else str(v)))
 
 
+_BAND_COLOR = {"green": (200, 240, 200), "amber": (255, 240, 170), "red": (255, 190, 190),
+               "unknown": (235, 235, 235)}
+
+
 def deviation_color(dev: float) -> QColor:
-    """Green within 10 %, yellow within 25 %, red beyond; grey when unknown."""
-    if dev is None or not math.isfinite(dev):
-        return QColor(235, 235, 235)
-    a = abs(dev)
-    if a <= 0.10:
-        return QColor(200, 240, 200)
-    if a <= 0.25:
-        return QColor(255, 240, 170)
-    return QColor(255, 190, 190)
+    """The colour of the engine's deviation band (bridge.deviation_band): green, amber, red; grey when unknown."""
+    return QColor(*_BAND_COLOR[bridge.deviation_band(dev)])
 
 
 class CompareTable(QTableWidget):
@@ -178,7 +175,7 @@ class CompareTable(QTableWidget):
         self.setEditTriggers(QAbstractItemView.NoEditTriggers)
         self.verticalHeader().setDefaultSectionSize(20)
         self.setToolTip("deviation of the formula from strip, (formula − strip)/|strip|; the values are in each "
-                        "cell's tooltip; green ≤ 10 %, yellow ≤ 25 %, red beyond")
+                        f"cell's tooltip; {bridge.deviation_legend()}")
         self.cells: dict[tuple[int, int], tuple[float, float, float]] = {}
 
     def set_values(self, table: dict[str, tuple[np.ndarray, np.ndarray]]):
@@ -240,7 +237,7 @@ forward speed, EXACT / NSM / STF exciting forces, Kochin functions and steady fo
 Froude-Krylov, restoring, a formula RAO and empirical added resistance (STAwave-2; Liu &amp; Papanikolaou 2020).</p>
 <p>Comparison table: <code>engine.compare</code> of the strip run and the formulas at its conditions (the
 numbers the report and the API give), at λ/L 0.5, 0.7, 1.0, 1.5 for the chosen speed and heading;
-deviation (|formula| − |strip|)/|strip|; green ≤ 10 %, yellow ≤ 25 %, red beyond. R_AW: the formula side's
+deviation (|formula| − |strip|)/|strip|; {legend}. R_AW: the formula side's
 Liu &amp; Papanikolaou (2020) against strip EXACT, free body.</p>
 <p><b>Formula extrapolation</b> (toolbar): outside the fitted ranges of seed 000's corrections (2π/(KL) and
 λ/L in 0.5-1.5), <i>seed</i> evaluates (2.9), (2.10), (3.11), (4.12) as printed; <i>hold</i> holds each
@@ -251,7 +248,7 @@ correction at its nearer range end, which keeps the long-wave limits. Identical 
 x forward from midship, z above the base line, m. Switching converts the table: grid → points is exact;
 points → grid is exact when all sections' points lie on common waterlines, else interpolated (the status
 line says by how much), and impossible for a contour that folds back in height.</p>
-"""
+""".replace("{legend}", bridge.deviation_legend())
 
 
 class ConventionsDialog(QDialog):

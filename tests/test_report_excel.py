@@ -359,3 +359,35 @@ def test_nondimensional_columns(tmp_path):
     _check_column(ws, _columns(ws)["strip.motions.exact.X5:amplitude_k0"],
                   [abs(sr.rao("exact")[r + (4,)]) / k0[r[2]] for r in rows])
     _check_column(ws, _columns(ws)["formula.motions.X5:amplitude_k0"], [abs(fr.rao_pitch[r]) / k0[r[2]] for r in rows])
+
+
+def _band_operands(ws) -> set[float]:
+    """Every number the deviation colour rules of ``ws`` compare against (percent)."""
+    import re
+
+    nums = set()
+    for cf in ws.conditional_formatting:
+        for rule in cf.rules:
+            for f in rule.formula or ():
+                bare = re.sub(r"\$?[A-Z]+\$?\d+", "", f)  # drop the cell references (X6)
+                nums |= {abs(float(x)) for x in re.findall(r"\d+(?:\.\d+)?", bare)}
+    return nums
+
+
+@pytest.mark.parametrize("bands", [None, (0.2, 0.5)])
+def test_deviation_colours_and_legends_follow_the_engine_bands(tmp_path, monkeypatch, bands):
+    # issue 12 item 5: the workbook's colour rules and legends read engine.comparison.DEVIATION_BANDS, so
+    # changing the one definition changes both (None: the shipped bands)
+    from seasheet.engine import comparison
+
+    if bands is not None:
+        monkeypatch.setattr(comparison, "DEVIATION_BANDS", bands)
+    green, amber = comparison.DEVIATION_BANDS
+    c, *_ = fake_content()
+    wb = openpyxl.load_workbook(report.write_excel(tmp_path / "r.xlsx", c))
+    legend = comparison.deviation_legend()
+    assert legend == f"green within ±{100 * green:g} %, amber ±{100 * green:g}-{100 * amber:g} %, red beyond"
+    for sheet in ("Formula vs strip", "Key results"):
+        ws = wb[sheet]
+        assert _band_operands(ws) == {100 * green, 100 * amber}, sheet
+        assert legend.lower() in str(ws.cell(2, 1).value).lower(), sheet

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import comparison as _bands
 from .atomic import atomic_write_bytes, check_target
 from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 
@@ -35,9 +36,21 @@ _FILL_COND = "EDEDED"
 _FILL_FORMULA = "FCE4D6"
 _FILL_STRIP = "DDEBF7"
 _FILL_DEV = "E2EFDA"
+_FILL_GREEN, _FILL_AMBER, _FILL_RED = "C6EFCE", "FFEB9C", "FFC7CE"  # the deviation bands' fills
+
 _C_FORMULA = "C55A11"
 _C_FORMULA2 = "7F6000"
 _C_STRIP = "2F5597"
+
+
+def _bands_pct() -> tuple[str, str]:
+    """The deviation bands (engine.comparison.DEVIATION_BANDS) in percent, as the rules' operands."""
+    return tuple(f"{100 * b:g}" for b in _bands.DEVIATION_BANDS)
+
+
+def _bands_legend() -> str:
+    """The bands in words (engine.comparison.deviation_legend): the colours' legend."""
+    return _bands.deviation_legend()
 
 SHEETS = (
     ("Summary", "inputs, hydrostatics, conditions, methods, conventions, program version and date"),
@@ -369,7 +382,7 @@ def _comparison(ws, c: ReportContent) -> None:
     for cmp in c.comparisons:
         cols += _cmp_cols(c, cmp)
     _table(ws, c, "Formula vs strip", "Formula beside strip at each condition; deviation = (formula − strip)/|strip|. "
-           "Green within ±10 %, amber ±10-30 %, red beyond.", cols,
+           f"{_bands_legend().capitalize()}.", cols,
            "nothing to compare: " + _absent(c, "comparisons"))
     n = len(list(c.condition_rows()))
     if n == 0:
@@ -379,9 +392,10 @@ def _comparison(ws, c: ReportContent) -> None:
             letter = get_column_letter(j)
             rng = f"{letter}{FIRST_DATA_ROW}:{letter}{FIRST_DATA_ROW + n - 1}"
             ref = f"{letter}{FIRST_DATA_ROW}"
-            for cond, color in ((f"AND(ISNUMBER({ref}),ABS({ref})<=10)", "C6EFCE"),
-                                (f"AND(ISNUMBER({ref}),ABS({ref})>10,ABS({ref})<=30)", "FFEB9C"),
-                                (f"AND(ISNUMBER({ref}),ABS({ref})>30)", "FFC7CE")):
+            green, amber = _bands_pct()
+            for cond, color in ((f"AND(ISNUMBER({ref}),ABS({ref})<={green})", _FILL_GREEN),
+                                (f"AND(ISNUMBER({ref}),ABS({ref})>{green},ABS({ref})<={amber})", _FILL_AMBER),
+                                (f"AND(ISNUMBER({ref}),ABS({ref})>{amber})", _FILL_RED)):
                 ws.conditional_formatting.add(rng, FormulaRule(formula=[cond], fill=_fill(color)))
 
 
@@ -429,8 +443,8 @@ def _key_results(ws, c: ReportContent) -> None:
     from openpyxl.utils import get_column_letter
     from openpyxl.worksheet.pagebreak import Break
 
-    subtitle = ("Formula beside strip at seed 000's check points; deviation = (formula − strip)/|strip|, green "
-                "within ±10 %, amber ±10-30 %, red beyond. Every condition is on the 'Formula vs strip' sheet.")
+    subtitle = ("Formula beside strip at seed 000's check points; deviation = (formula − strip)/|strip|, "
+                f"{_bands_legend()}. Every condition is on the 'Formula vs strip' sheet.")
     if not (c.has_formula and c.has_strip):
         subtitle += f" Note: {_absent(c, '')}."
     _title(ws, "Key results: formula vs strip", subtitle)
@@ -498,9 +512,10 @@ def _key_results(ws, c: ReportContent) -> None:
         ws.cell(r, 1, "nothing to compare: " + _absent(c, "comparisons")).font = _font(italic=True, color="C00000")
     if dev_cells:  # one rule set over every deviation cell (only cells holding a number)
         sqref = " ".join(dev_cells)
-        for rule in (CellIsRule(operator="between", formula=["-10", "10"], fill=_fill("C6EFCE")),
-                     CellIsRule(operator="between", formula=["-30", "30"], fill=_fill("FFEB9C")),
-                     CellIsRule(operator="notBetween", formula=["-30", "30"], fill=_fill("FFC7CE"))):
+        green, amber = _bands_pct()
+        for rule in (CellIsRule(operator="between", formula=[f"-{green}", f"{green}"], fill=_fill(_FILL_GREEN)),
+                     CellIsRule(operator="between", formula=[f"-{amber}", f"{amber}"], fill=_fill(_FILL_AMBER)),
+                     CellIsRule(operator="notBetween", formula=[f"-{amber}", f"{amber}"], fill=_fill(_FILL_RED))):
             ws.conditional_formatting.add(sqref, rule)
     ws.freeze_panes = "C4"
 

@@ -85,3 +85,25 @@ def test_extrapolation_setting_changes_the_long_wave_formulas_and_is_remembered(
     w.close()
     w2 = make_window()
     assert w2.extrapolation == "hold" and w2.extrap.currentData() == "hold"
+
+
+@pytest.mark.parametrize("bands", [None, (0.2, 0.5)])
+def test_table_colours_use_the_engine_bands(monkeypatch, qtbot, bands):
+    # issue 12 item 5: the table colours by engine.comparison's bands (the report's too:
+    # tests/test_report_excel.py::test_deviation_colours_and_legends_follow_the_engine_bands); just inside
+    # and just outside each band edge, on both signs (None: the shipped bands)
+    from seasheet.engine import comparison
+    from seasheet.gui.widgets import _BAND_COLOR, CompareTable, deviation_color
+
+    if bands is not None:
+        monkeypatch.setattr(comparison, "DEVIATION_BANDS", bands)
+    green, amber = comparison.DEVIATION_BANDS
+    eps = 1e-6
+    want = {green - eps: "green", green + eps: "amber", amber - eps: "amber", amber + eps: "red", 0.0: "green"}
+    for dev, band in want.items():
+        for sign in (1, -1):
+            assert deviation_color(sign * dev).getRgb()[:3] == _BAND_COLOR[band], (dev, band)
+    assert deviation_color(math.nan).getRgb()[:3] == _BAND_COLOR["unknown"]
+    table = CompareTable()
+    qtbot.addWidget(table)
+    assert f"green within ±{100 * green:g} %, amber ±{100 * green:g}-{100 * amber:g} %" in table.toolTip()

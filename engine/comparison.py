@@ -154,7 +154,7 @@ class Comparison:
 _STRIP_GET = {
     "A33": lambda s, m: s.added_mass[..., 2, 2], "A55": lambda s, m: s.added_mass[..., 4, 4],
     "B33": lambda s, m: s.damping[..., 2, 2], "B55": lambda s, m: s.damping[..., 4, 4],
-    # scattering = total exciting − Froude-Krylov (seed 001 (69); THEORY.md)
+    # scattering = total exciting − Froude-Krylov (seed 001 (69))
     "E3S": lambda s, m: s.exciting(m)[..., 2] - s.froude_krylov[..., 2],
     "E5S": lambda s, m: s.exciting(m)[..., 4] - s.froude_krylov[..., 4],
     "E3FK": lambda s, m: s.froude_krylov[..., 2], "E5FK": lambda s, m: s.froude_krylov[..., 4],

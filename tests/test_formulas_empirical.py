@@ -88,7 +88,9 @@ def test_stawave2_sector_and_ranges():
         rw = engine.solve_formulas(p, engine.Conditions(0.2, 180.0, 1.0))
     with pytest.warns(engine.RangeWarning) as rec:
         rw.added_resistance("stawave2")
-    assert any("stawave2: L = 2" in str(w.message) for w in rec)
+    # a plain sentence with the unit (issue 12 item 10)
+    assert any("STAwave-2 was fitted for ships with L ≥ 75 m; this hull's L = 2 m is outside" in str(w.message)
+               for w in rec)
 
 
 def liu_head_mp(L, B, T, Cb, kyy, Fr, lam_L, rho, g, LE):

@@ -123,7 +123,7 @@ def test_range_notes_are_returned_beside_the_value(runs):
     _, _, form, _ = runs
     # source: STAwave-2's L range [75, ∞) m (engine/formulas/empirical.py); the example is a 2 m model
     values, notes = form.added_resistance_with_notes("stawave2")
-    assert any("stawave2: L" in n for n in notes)
+    assert any("STAwave-2 was fitted for ships with L ≥ 75 m" in n for n in notes)
     with pytest.warns(engine.RangeWarning):
         again = form.added_resistance("stawave2")
     assert _equal(values, again)

@@ -4,7 +4,7 @@ Contract (the 2D solver relies on it):
 
     exp_e1(u) -> e^{u} E1(u)   for complex u, principal branch (cut along the negative real axis);
                                on the cut itself (Im u == 0, Re u < 0, either sign of zero) the mean
-                               of the values just above and below (THEORY.md trap 5), i.e. the real
+                               of the values just above and below (docs/bem2d.md, "Method"), i.e. the real
                                value −e^{u} Ei(−u); at u == 0 it returns inf + 0j (E1's log
                                singularity; the solver never asks it); NaN in -> NaN out; an infinite
                                u -> 0j (the limit 1/u).

@@ -27,7 +27,7 @@ H' = −1/ζ' − KH):
     ∫ ∂(−2F_C)/∂n ds = 2 [F_S]_a^b
 
 atan2(X, Y) (Y > 0 on every panel) is continuous along a panel, so no branch bookkeeping is needed.
-On the cut X = 0 the kernel's mean value (THEORY.md trap 5) makes F_C right and F_S = 0.
+On the cut X = 0 the kernel's mean value (docs/bem2d.md, "Method") makes F_C right and F_S = 0.
 """
 
 from __future__ import annotations

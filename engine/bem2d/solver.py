@@ -148,7 +148,7 @@ class _Prepared:
         self.L0s = s * np.diff(ls, axis=-1) - c * np.diff(ths, axis=-1)
         self.L0m = s * np.diff(lm, axis=-1) + c * np.diff(thm, axis=-1)
         # Below the first irregular frequency of the enclosing rectangle (half-breadth b_max = max y,
-        # draught d = max z) no section has one: K1 ≥ m coth(m d), m = π/(2 b_max) (THEORY.md trap 7;
+        # draught d = max z) no section has one: K1 ≥ m coth(m d), m = π/(2 b_max) (docs/bem2d.md, "Irregular frequencies";
         # the Dirichlet-lid eigenvalue only grows when the interior domain shrinks). The free-surface
         # rows are weighted by w = 0 below FS_RAMP[0]·K1_bound (the plain system, which is clean there)
         # rising smoothly to 1 at FS_RAMP[1]·K1_bound, so the curves stay smooth through the switch.

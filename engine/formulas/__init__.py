@@ -27,15 +27,16 @@ from .result import CONVENTION, LABELS, FormulaResult, engine_phase
 __all__ = ["solve_formulas", "FormulaResult", "LABELS", "CONVENTION", "EXTRAPOLATIONS"]
 
 
-def _range_note(what, values, lo, hi):
+def _range_note(what, symbol, values, lo, hi, where=""):
+    """A plain note when ``values`` of ``symbol`` leave the fitted range [lo, hi] of ``what``, else None."""
     v = np.asarray(values, dtype=float)
     v = v[np.isfinite(v)]
     bad = (v < lo - 1e-12) | (v > hi + 1e-12)
     if not np.any(bad):
         return None
     return (
-        f"{what} outside the fitted range [{lo:g}, {hi:g}] at {int(bad.sum())} of {v.size} points "
-        f"(from {v.min():.3g} to {v.max():.3g})"
+        f"{what} were fitted for {symbol} from {lo:g} to {hi:g}{where}; at {int(bad.sum())} of {v.size} points "
+        f"{symbol} is outside (from {v.min():.3g} to {v.max():.3g}), where they are extrapolated"
     )
 
 
@@ -160,14 +161,20 @@ def _solve(p, conditions, rho, g, extrapolation="seed") -> FormulaResult:
     K = omega_e**2 / g  # seed 000's K
     lam3 = lam_L[None, None, :]
 
-    msg = _range_note("f_A33 (2.9), f_A55 (2.10), f_B55 (3.11): 2π/(KL)", 2 * np.pi / (K * L), *_rad.FIT_RANGE_2PI_KL)
+    msg = _range_note("the simplified formulas' added mass and damping corrections f_A33 (2.9), f_A55 (2.10), "
+                      "f_B55 (3.11)", "2π/(KL)", 2 * np.pi / (K * L), *_rad.FIT_RANGE_2PI_KL,
+                      where=" (K = ω_e²/g, the encounter wave number)")
     if msg:
         notes.append(msg)
-    msg = _range_note("f_Re/Im[ES3], f_Re/Im[ES5] (4.12): λ/L", lam_L, *_sc.FIT_RANGE_LAMBDA_L)
+    msg = _range_note("the simplified formulas' scattering corrections f_Re/Im[ES3], f_Re/Im[ES5] (4.12)", "λ/L",
+                      lam_L, *_sc.FIT_RANGE_LAMBDA_L)
     if msg:
         notes.append(msg)
     if np.any(U > 0):
-        assumptions.append("forward speed enters only through ω_e (seed 000's low-Froude assumption, 5 kt)")
+        assumptions.append("forward speed enters the simplified formulas only through the encounter frequency ω_e "
+                           "(the Doppler shift): Matsui et al. (seed 000) assume a low Froude number, since the "
+                           "classification societies' Common Structural Rules take the ship speed as 5 knots; "
+                           "the other speed terms of strip theory are left out (docs/formulas.md, section 2)")
 
     # radiation (2.7), (2.8), (3.9), (3.10)
     hold = extrapolation == "hold"

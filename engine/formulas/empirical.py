@@ -23,19 +23,49 @@ STAWAVE2_RANGE = {"L": (75.0, np.inf), "L/B": (4.0, 9.0), "B/T": (2.2, 9.0), "Fr
 LIU2020_RANGE = {"L/B": (4.0, 9.0), "B/T": (2.2, 9.0), "Fr": (0.0, 0.30), "Cb": (0.50, 0.90)}
 
 
-def _outside(name, values, lo, hi):
+# How each range's quantity is named to a user, and its unit ("" for a ratio).
+_RANGE_NAMES = {"L": ("L", "m"), "L/B": ("L/B", ""), "B/T": ("B/T", ""), "Fr": ("Fn", ""), "Cb": ("Cb", "")}
+METHOD_NAMES = {"stawave2": "STAwave-2", "liu2020": "Liu & Papanikolaou (2020)"}
+
+
+def _value_text(name, unit, lo, hi):
+    """'L = 2 m', or 'Fn 0.32 to 0.35' when the values outside differ."""
+    u = f" {unit}" if unit else ""
+    return f"{name} = {lo:.4g}{u}" if f"{lo:.4g}" == f"{hi:.4g}" else f"{name} {lo:.4g} to {hi:.4g}{u}"
+
+
+def _range_text(name, unit, lo, hi):
+    """'L ≥ 75 m', or 'L/B 4 to 9'."""
+    u = f" {unit}" if unit else ""
+    if not np.isfinite(hi):
+        return f"{name} ≥ {lo:g}{u}"
+    return f"{name} from {lo:g} to {hi:g}{u}"
+
+
+def range_sentence(method, key, values, lo, hi):
+    """The plain note for inputs of ``method`` outside its fitted range, or None when all are inside.
+
+    E.g. "STAwave-2 was fitted for ships with L ≥ 75 m; this hull's L = 2 m is outside, so its added
+    resistance is an extrapolation".
+    """
     v = np.atleast_1d(np.asarray(values, dtype=float))
     bad = (v < lo) | (v > hi)
-    if np.any(bad):
-        return [f"{name} = {np.min(v[bad]):.4g}..{np.max(v[bad]):.4g} outside [{lo:g}, {hi:g}]"]
-    return []
+    if not np.any(bad):
+        return None
+    name, unit = _RANGE_NAMES[key]
+    whose = "this run's" if key == "Fr" else "this hull's"
+    return (f"{METHOD_NAMES[method]} was fitted for ships with {_range_text(name, unit, lo, hi)}; {whose} "
+            f"{_value_text(name, unit, np.min(v[bad]), np.max(v[bad]))} is outside, so its added resistance is "
+            "an extrapolation")
 
 
 def _check(method, table, L, B, T, Cb, Fr):
     values = {"L": L, "L/B": L / B, "B/T": B / T, "Fr": Fr, "Cb": Cb}
     out = []
     for key, (lo, hi) in table.items():
-        out += [f"{method}: {m}" for m in _outside(key, values[key], lo, hi)]
+        msg = range_sentence(method, key, values[key], lo, hi)
+        if msg:
+            out.append(msg)
     return out
 
 
@@ -85,7 +115,8 @@ def stawave2(omega, U, L, B, T, Cb, kyy_L, beta, rho, g):
     out = np.where(sector, r_ml + r_rl, np.nan)
     problems = _check("stawave2", STAWAVE2_RANGE, L, B, T, Cb, Fr)
     if not np.all(sector):
-        problems.append("stawave2: headings more than 45° off the bow are outside its scope (NaN)")
+        problems.append("STAwave-2 covers head waves within 45° of the bow (β from 135° to 225°); at the headings "
+                        "further off its added resistance is not defined and is left blank (NaN)")
     return out, problems
 
 
@@ -146,5 +177,6 @@ def liu2020(omega, U, L, B, T, Cb, kyy_L, beta, rho, g, L_E, L_R, T_A=None, T_F=
     )
     problems = _check("liu2020", LIU2020_RANGE, L, B, T, Cb, Fr)
     if np.any(alpha < np.pi / 2 - 1e-12):
-        problems.append("liu2020: following/quartering seas (β < 90°) extrapolate the head-to-beam version")
+        problems.append("Liu & Papanikolaou (2020) was fitted for head to beam seas (β from 90° to 180°); in "
+                        "following and quartering seas (β below 90°) its added resistance is an extrapolation")
     return r_m + r_r, problems

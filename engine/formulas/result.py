@@ -249,7 +249,7 @@ class FormulaResult:
             for m in methods:
                 v, extra = self.added_resistance_with_notes(m)
                 vals.append(v)
-                notes += [f"added resistance ({m}): {n}" for n in extra]
+                notes += [n for n in extra if n not in notes]  # each names its method
             arrays["formula_added_resistance"] = np.stack(vals, -1)
         coords = condition_coords(self.froude, self.headings_deg, self.wavelength_ratios, self.omega, self.omega_e)
         r = self.restoring

@@ -126,7 +126,7 @@ def box_hull(L, B, d, n_sections=40, KG=None, LCG=0.0, kxx=None, kyy=None, kzz=N
 
     Notes
     -----
-    Sections only: the end walls are not sections (THEORY.md trap 9), so their forces are not in the
+    Sections only: the end walls are not sections, so their forces are not in the
     strip sums unless ``StripOptions(end_terms=...)`` adds the end terms (docs/strip.md, "Ends").
     """
     return Hull(BoxShape(L, B, d), name=name, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy,

@@ -187,7 +187,7 @@ class WigleyShape(EtaShape):
 class BoxShape(Shape):
     """A rectangular barge: every section a rectangle b × d from x = −L/2 to L/2 (n_x = 0 on them).
 
-    The end walls are not sections (strip theory integrates sections only; THEORY.md trap 9).
+    The end walls are not sections (strip theory integrates sections only; docs/strip.md, "Ends").
     Panel nodes run keel → bilge corner → waterline by arc length; the corner is always a node.
     """
 

@@ -391,10 +391,9 @@ def _gather_formula(c: ReportContent, fr, shape) -> None:
                                f"{doc} (formula)", _arr(v, shape), dof=dof))
     for m in FORMULA_AR_METHODS:
         v, extra = fr.added_resistance_with_notes(m)
-        what = f"formula added resistance {METHOD_LABEL[m]}"
-        for text in extra:
+        for text in extra:  # each note names its method (engine/formulas/empirical.py)
             if not any(text in n for n in notes):
-                notes.append(f"{what}: {text}")
+                notes.append(f"formula: {text}")
         c.series.append(Series(f"formula.steady.R_AW.{m}", "steady", "formula", "R_AW", m, var_unit("added_resistance"),
                                f"added resistance, {METHOD_LABEL[m]} (empirical)", _arr(v, shape, False)))
     _add_notes(notes, "formula", fr.notes)

@@ -149,7 +149,7 @@ class EndWalls:
 
 
 def end_walls(panels: PanelSet) -> EndWalls:
-    """Flat end walls at the first/last station where that station is not degenerate (THEORY.md trap 9)."""
+    """Flat end walls at the first/last station where that station is not degenerate (docs/strip.md, "Ends")."""
     live = ~np.asarray(panels.degenerate, bool)
     ends = [(i, s) for i, s in ((0, -1.0), (panels.n_sections - 1, 1.0)) if live[i]]
     if not ends:

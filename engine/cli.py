@@ -29,6 +29,8 @@ exit codes:
   5  outputs written, but some conditions could not be solved (left empty; listed on the Notes sheet)
 """
 
+COMPILING = "compiling the solver (first run only, about 20 s)"
+
 RUN_EPILOG = EXIT_CODES_HELP + """
 conventions: SI units; axes x forward, y starboard, z down, origin at midship on the waterline;
 forces, moments and motions about G, per unit wave amplitude; phases in degrees relative to the
@@ -37,8 +39,13 @@ incident wave at midship; headings 180 = head seas, 90 = waves from port.
 examples:
   seasheet run --example modified-wigley --xlsx report.xlsx
   seasheet run --example modified-wigley --method formulas --froude 0 0.1 0.2 --headings 180 135 --csv -
-  seasheet run --hull ../shared/data/s175_offsets.csv --x-positive aft --KG 8.5 --kyy 43.75 \\
+  seasheet run --hull ../shared/data/s175_offsets.csv --x-positive aft --KG 9.55 --kyy 42 \\
                --wl-range 0.4 2.0 17 --xlsx s175.xlsx --json s175.json
+  seasheet run --example s175 --method formulas --extrapolation hold --headings 0 --csv -
+
+seed 000 is Matsui, Shinomoto & Sugimoto's simplified formulas (the formula side); seed 001 is
+Kashiwagi's Improved New Strip Method (the strip side). The first strip run compiles the solver
+(about 20 s, said on stderr); later runs load it from numba's cache.
 """
 
 
@@ -117,6 +124,10 @@ def _run_parser(sub) -> None:
     m.add_argument("--panels", type=int, metavar="N", help="panels per half section (default: the project's, else 30)")
     m.add_argument("--roll-damping", type=float, metavar="ZETA", help="linear viscous roll damping as a fraction "
                    "of critical, dimensionless (default 0: off, as seed 001)")
+    m.add_argument("--extrapolation", choices=("seed", "hold"), default="seed",
+                   help="the formula corrections outside their fitted ranges (2π/(KL) and λ/L from 0.5 to 1.5): "
+                        "'seed' evaluates them as printed (default), 'hold' holds each at the nearer range end, "
+                        "which keeps the long-wave limits; identical inside the ranges (the GUI's toolbar switch)")
 
     o = r.add_argument_group("outputs")
     o.add_argument("--xlsx", metavar="FILE", help="write the Excel report (summary, tables, charts)")
@@ -375,7 +386,7 @@ def _run(args, argv) -> int:
     if args.method in ("formulas", "both"):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            formula = engine.solve_formulas(hull.particulars, cond, rho=hull.rho)
+            formula = engine.solve_formulas(hull.particulars, cond, rho=hull.rho, extrapolation=args.extrapolation)
         for w in caught:
             text = str(w.message).strip().splitlines()[0]
             if not any(text in n for n in notes):
@@ -383,7 +394,11 @@ def _run(args, argv) -> int:
     show = args.progress if args.progress is not None else (sys.stderr.isatty() and not args.quiet)
     line = _ProgressLine(bool(show) and args.method != "formulas", sys.stderr.isatty())
     if args.method in ("strip", "both"):
+        from seasheet.engine.bem2d.influence import solver_cache_cold
         from seasheet.engine.pipeline import drive
+
+        if solver_cache_cold():
+            _say(args, COMPILING)
 
         try:
             strip, caught = drive(engine.iter_strip(hull, cond, opts), lambda p: line(p.done, p.total, p.stage),
@@ -538,10 +553,13 @@ def _main(args, argv) -> int:
             hull = _example(args.example) if args.example is not None else engine.load_hull(
                 args.hull, x_positive=args.x_positive or "forward")
             hs = hull.hydrostatics().as_dict()
+            units = {k: u for k, (u, _doc) in engine.field_info(engine.Hydrostatics).items()}
             width = max(len(k) for k in hs)
             print(f"hydrostatics of {args.example or args.hull} (SI; x forward from midship, z down):")
             for k, v in hs.items():
-                print(f"  {k:<{width}}  {v:.6g}" if isinstance(v, float) else f"  {k:<{width}}  {v}")
+                unit = units.get(k, "")
+                unit = "" if unit in ("", "-") else f" {unit}"
+                print(f"  {k:<{width}}  {v:.6g}{unit}" if isinstance(v, float) else f"  {k:<{width}}  {v}{unit}")
             return EXIT_OK
         if args.command == "run":
             return _run(args, argv)

@@ -117,6 +117,29 @@ class Comparison:
         """{name: RMS non-dimensional deviation over the whole grid}."""
         return {n: q.rms() for n, q in self.quantities.items()}
 
+    def __repr__(self) -> str:
+        """A few lines: the hull, the grid and the RMS deviations (the arrays: ``quantities``, ``to_markdown()``)."""
+        from .formulas.empirical import METHOD_NAMES
+
+        c = self.conditions
+        ar = METHOD_NAMES.get(self.ar_method, self.ar_method)
+
+        def span(values, fmt):
+            v = np.atleast_1d(np.asarray(values, float))
+            return fmt(v[0]) if v.size == 1 else f"{fmt(v.min())}-{fmt(v.max())}"
+
+        fn, beta, wl = (np.atleast_1d(np.asarray(a, float)) for a in (c.froude, c.headings_deg, c.wavelength_ratios))
+        rms = [f"{n} {q.rms():.3g}" for n, q in self.quantities.items()]
+        lines = [f"Comparison of {self.hull_name}: formula vs strip ({self.method.upper()} exciting forces; added "
+                 f"resistance {ar} vs strip, free body)",
+                 f"  grid: {fn.size} Fn ({span(fn, '{:g}'.format)}) × {beta.size} β ({span(beta, '{:g}°'.format)}) × "
+                 f"{wl.size} λ/L ({span(wl, '{:g}'.format)})",
+                 "  RMS deviation, formula − strip in seed 000's non-dimensional forms:"]
+        for i in range(0, len(rms), 6):
+            lines.append("    " + ", ".join(rms[i:i + 6]))
+        lines.append(f"  {len(self.notes)} note(s) in .notes; a table: .to_markdown(); one quantity: ['A33']")
+        return "\n".join(lines)
+
     def table(self, names=("A33", "A55", "B33", "B55", "E3S", "E5S"), speed=0, heading=0):
         """Rows (λ/L, name, formula, strip, formula − strip) in SI at one speed and heading index."""
         rows = []

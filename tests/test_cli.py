@@ -242,3 +242,85 @@ def test_console_script_routes_run(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert proc.stdout.split() == ["0", "False"], proc.stderr
     assert json.loads(out.read_text(encoding="utf-8"))["hull"]["name"] == "box"
+
+
+# ---------------------------------------------------------------- issue 12 item 11: smaller friction
+
+def test_extrapolation_switch_reaches_the_formulas(capsys):
+    # the GUI's toolbar switch, on the command line: the numbers are engine.solve_formulas(extrapolation=...)'s
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    assert "--extrapolation {seed,hold}" in capsys.readouterr().out
+    wl = [0.3, 1.0, 3.0]  # λ/L 0.3 and 3 lie outside (4.12)'s fitted range 0.5-1.5, 1.0 inside
+    got = {}
+    for mode in ("seed", "hold"):
+        code, out, _ = _run(capsys, "run", "--example", "box", "--method", "formulas", "--wavelengths", *map(str, wl),
+                            "--extrapolation", mode, "--csv", "-", "-q")
+        assert code == 0
+        rows = report.read_csv(out)
+        got[mode] = np.array([complex(float(r["real"]), float(r["imag"])) for r in rows
+                              if r["key"] == "formula.exciting.E3S"])
+        hull = engine.example_hull("box")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", engine.RangeWarning)
+            want = engine.solve_formulas(hull.particulars, engine.Conditions(froude=cli.DEFAULT_FROUDE, headings_deg=180,
+                                                                             wavelength_ratios=wl),
+                                         rho=hull.rho, extrapolation=mode).E3S[0, 0]
+        assert np.array_equal(got[mode], want)
+    assert got["seed"][1] == got["hold"][1] and got["seed"][0] != got["hold"][0]  # same inside, not outside
+    with pytest.raises(SystemExit) as ex:  # argparse names the option and the choices
+        cli.main(["run", "--example", "box", "--method", "formulas", "--extrapolation", "clip"])
+    assert ex.value.code == 2 and "--extrapolation: invalid choice: 'clip'" in capsys.readouterr().err
+
+
+def test_help_s175_example_uses_the_data_mass_properties(capsys):
+    # source: ../shared/data/README.md (KG 9.55 m, k_yy 42.0 m), the same as the s175 example hull
+    hull = engine.example_hull("s175")
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    text = capsys.readouterr().out
+    line = next(ln for ln in text.splitlines() if "s175_offsets.csv" in ln)
+    assert f"--KG {hull.hydrostatics().KG:g}" in line and f"--kyy {hull.particulars.kyy:g}" in line
+    assert "Matsui" in text and "Kashiwagi" in text  # seed 000 and seed 001 named
+
+
+def test_hydrostatics_output_carries_units(capsys):
+    code, out, _ = _run(capsys, "hydrostatics", "--example", "s175")
+    assert code == 0
+    units = {k: u for k, (u, _) in engine.field_info(engine.Hydrostatics).items()}
+    lines = {ln.split()[0]: ln.split()[1:] for ln in out.splitlines()[1:]}
+    assert set(lines) == set(units)
+    for k, unit in units.items():
+        if unit == "-":
+            assert len(lines[k]) == 1, k  # a pure number: no unit
+        else:
+            assert lines[k][1:] == [unit], k
+    assert lines["volume"][1] == "m³" and lines["mass"][1] == "kg" and lines["KG"] == ["9.55", "m"]
+
+
+@pytest.mark.parametrize("cold", [True, False])
+def test_compiling_line_only_when_the_cache_is_cold(tmp_path, capsys, monkeypatch, cold):
+    from seasheet.engine.bem2d import influence
+
+    monkeypatch.setattr(engine, "iter_strip", _fake_iter_strip(failures=False))
+    monkeypatch.setattr(influence, "solver_cache_cold", lambda: cold)
+    code, _, err = _run(capsys, "run", "--example", "modified-wigley", "--method", "strip", "--wavelengths", "1",
+                        "--json", str(tmp_path / "r.json"))
+    assert code == 0
+    assert err.splitlines().count(cli.COMPILING) == (1 if cold else 0)
+    assert cli.COMPILING == "compiling the solver (first run only, about 20 s)"
+
+
+def test_solver_cache_cold_reads_numba_cache(tmp_path):
+    from seasheet.engine.bem2d import influence
+
+    # this process has compiled the assembly kernel (a small solve), so it is warm here
+    engine.solve_strip(engine.example_hull("box").with_sections(4), engine.Conditions(0.0, 180.0, 1.0),
+                       engine.StripOptions(n_panels=6))
+    assert influence.solver_cache_cold() is False
+    # a process whose numba cache is an empty folder has nothing to load: cold
+    env = dict(__import__("os").environ, NUMBA_CACHE_DIR=str(tmp_path))
+    out = subprocess.run([sys.executable, "-c", "from seasheet.engine.bem2d import influence; "
+                          "print(influence.solver_cache_cold())"], env=env, capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == "True"

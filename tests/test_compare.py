@@ -133,3 +133,15 @@ def test_public_compare_stays_the_function_after_importing_its_module():
 
     importlib.import_module("seasheet.engine.comparison")
     assert callable(engine.compare) and engine.compare.__name__ == "compare"
+
+
+def test_repr_is_a_short_summary(wigley_cmp):
+    # issue 12 item 11: print(engine.compare(...)) is a few lines (it dumped about 10,600 characters)
+    hull, c, strip, cmp = wigley_cmp
+    text = repr(cmp)
+    assert str(cmp) == text and len(text.splitlines()) <= 8 and len(text) < 1000
+    assert text.startswith(f"Comparison of {hull.name}: formula vs strip")
+    assert "2 Fn (0-0.15) × 2 β (90°-180°) × 4 λ/L (0.5-1.5)" in text
+    for name, q in cmp.quantities.items():  # every RMS deviation, as rms() computes it
+        assert f"{name} {q.rms():.3g}" in text
+    assert ".to_markdown()" in text and "array(" not in text

@@ -224,6 +224,27 @@ def use_parallel():
         return True
 
 
+def solver_cache_cold() -> bool:
+    """True when the assembly kernel this machine would use has no numba cache yet (its first call compiles
+    it and the kernels it inlines: about 20 s); checked cheaply by whether numba's cache index file exists.
+
+    False when the kernel is already compiled in this process, when its index file exists, and when it
+    cannot be told (no numba, or a numba that does not expose its cache).
+    """
+    import os
+
+    if not _HAVE_FUSED:
+        return False
+    kernel = _assemble_parallel if use_parallel() else _assemble_serial
+    if kernel.signatures:
+        return False
+    try:
+        index = kernel._cache._cache_file._index_path
+    except AttributeError:  # pragma: no cover - another numba's cache layout
+        return False
+    return not os.path.isfile(index)
+
+
 def section_groups(y, z):
     """Groups of sections with identical nodes: (rep (nu,), ptr (nu+1,), targets (ns,)) int64 arrays."""
     ns = y.shape[0]

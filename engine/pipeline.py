@@ -29,7 +29,7 @@ from .errors import Cancelled, InputError
 from .model import Conditions, Progress, StripOptions
 from .results import ConditionGrid, StripResult
 from .strip import exciting, radiation, restoring, to_g
-from .strip.motions import mass_matrix, roll_damping, solve_motions, system_matrix
+from .strip.motions import ROLL_UNDAMPED_NOTE, mass_matrix, roll_damping, roll_undamped, solve_motions, system_matrix
 from .strip.sections import EndWalls, SectionData, end_walls, section_data
 
 # DOFs that carry n1 in the Froude-Krylov force: surge, the z·n1 part of pitch, the −y·n1 part of yaw (68)
@@ -195,11 +195,11 @@ def prepare(hull, conditions, options=None, rho=None, g=None) -> StripPlan:
         froude=grid.froude, headings_deg=grid.headings_deg, wavelength_ratios=grid.wavelength_ratios, U=U,
         beta=beta, k0=k0,
         omega0=omega0, omega=omega, region=region, failed=failed, failures=failures, chunks=chunks,
-        notes=_plan_notes(hull, options, respaced, walls, include, closed))
+        notes=_plan_notes(hull, options, respaced, walls, include, closed, grid.headings_deg))
 
 
-def _plan_notes(hull, options, respaced, walls, include, closed) -> tuple[str, ...]:
-    """The notes a run carries whatever its solves give: the hull's own, re-spacing, ends."""
+def _plan_notes(hull, options, respaced, walls, include, closed, headings_deg=()) -> tuple[str, ...]:
+    """The notes a run carries whatever its solves give: the hull's own, re-spacing, ends, undamped roll."""
     notes = list(getattr(hull, "notes", ()) or ())
     if respaced:
         notes.append(f"StripOptions.section_spacing='cosine': the hull's {hull.n_sections} sections were re-spaced "
@@ -221,6 +221,8 @@ def _plan_notes(hull, options, respaced, walls, include, closed) -> tuple[str, .
     elif closed:
         notes.append("the strip sections do not close the body (their n_x ds dx do not integrate to zero): the "
                      "Froude-Krylov n1 terms are those of the closed body (docs/strip.md, Ends)")
+    if roll_undamped(options.roll_damping_ratio, headings_deg):
+        notes.append(ROLL_UNDAMPED_NOTE)
     return tuple(notes)
 
 

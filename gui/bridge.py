@@ -196,6 +196,17 @@ def iter_strip(hull, conditions, options, rho=None):
 # the one table of names, units and seed forms, and engine.compare's pairing, for the plots (gui.curves)
 nondim_factor = variables.nondim_factor
 formula_value = comparison.formula_value
+# the roll plot's warning while a run has no viscous roll damping (its full text: the run's notes)
+ROLL_UNDAMPED_SHORT = "⚠ no viscous roll damping: roll near resonance far too large (roll_damping_ratio = 0)"
+
+
+def roll_undamped(result) -> bool:
+    """True when a strip result carries the engine's undamped-roll note (engine/strip/motions.py)."""
+    from seasheet.engine.strip.motions import ROLL_UNDAMPED_NOTE
+
+    return result is not None and ROLL_UNDAMPED_NOTE in (getattr(result, "notes", None) or ())
+
+
 deviation_band = comparison.deviation_band  # 'green' | 'amber' | 'red' | 'unknown': the one set of bands
 deviation_legend = comparison.deviation_legend
 plain_scale = comparison.plain_scale

@@ -150,7 +150,8 @@ class PlotTab(_LazyPlots, QWidget):
             return
         notes[key] = note
         spec = next(s for s in self.specs if s.key == key)
-        title = spec.title if not note else f"{spec.title} <span style='color:#888'>({note})</span>"
+        color = "#b45309" if note.startswith("⚠") else "#888"  # a warning stands out from a plain note
+        title = spec.title if not note else f"{spec.title} <span style='color:{color}'>({note})</span>"
         self.plots[key].setTitle(title, size="9pt")
 
     def data(self, key: str, label: str):

@@ -262,6 +262,8 @@ class ResultsArea:
                     notes.append("formula: not available yet" if self.formula is None else "formula: n/a")
                 if any(s.side == curves.STRIP for s in spec.series) and not has_s:
                     notes.append(self._strip_note())
+                if spec.key == "roll" and has_s and bridge.roll_undamped(self.strip):
+                    notes.insert(0, bridge.ROLL_UNDAMPED_SHORT)
                 tab.set_note(spec.key, "; ".join(notes))
             tab.set_axes(xlab, xunit, ylabels)
             tab.settle()

@@ -99,3 +99,22 @@ def test_singular_motion_equations_become_a_listed_failure(hull, monkeypatch):
     assert r.failures == [((0, 0, 1), "motion equations singular or not finite")]
     assert np.all(np.isnan(r.rao()[0, 0, 1])) and np.all(np.isnan(r.added_mass[0, 0, 1]))
     assert np.all(np.isfinite(r.rao()[0, 0, [0, 2]])) and np.all(np.isfinite(r.exciting()[0, 0, [0, 2]]))
+
+
+def test_zero_roll_damping_carries_a_visible_warning(hull):
+    # issue 12 item 12: until viscous roll damping is modelled, a roll RAO from zero viscous damping says so
+    # on the result, in its labelled dataset and in the report's notes; damped or head-sea-only runs do not
+    from seasheet.engine import report
+    from seasheet.engine.strip.motions import ROLL_UNDAMPED_NOTE
+
+    base = _run(hull)  # β 135°: roll is excited
+    assert ROLL_UNDAMPED_NOTE in base.notes
+    assert "roll_damping_ratio = 0" in ROLL_UNDAMPED_NOTE and "too large" in ROLL_UNDAMPED_NOTE
+    assert ROLL_UNDAMPED_NOTE in base.to_xarray(steady=False).attrs["notes"]
+    content = report.build_content(hull, COND, strip=base)
+    assert any(n.endswith(ROLL_UNDAMPED_NOTE) for n in content.notes)
+    assert ROLL_UNDAMPED_NOTE not in _run(hull, roll_damping_ratio=0.05).notes
+    head = engine.solve_strip(hull, engine.Conditions(0.15, [180.0, 0.0], 1.0), engine.StripOptions(n_panels=12))
+    assert ROLL_UNDAMPED_NOTE not in head.notes  # on the centre line roll is zero by symmetry: nothing to warn
+    plan = engine.pipeline.prepare(hull, COND, engine.StripOptions(n_panels=12))
+    assert ROLL_UNDAMPED_NOTE in plan.notes  # decided at build, before any solve

@@ -27,6 +27,21 @@ def roll_damping(ratio: float, a44: np.ndarray, M44: float, c44: float) -> np.nd
     return 2.0 * ratio * np.sqrt(np.maximum(c44 * (M44 + a44), 0.0))
 
 
+# The warning a roll RAO carries while it has no viscous roll damping (engine.pipeline's plan notes; the
+# GUI's roll plot and the report show it): until viscous roll damping is modelled, this is the reader's cue.
+ROLL_UNDAMPED_NOTE = (
+    "roll RAO without viscous roll damping (StripOptions.roll_damping_ratio = 0, the default; --roll-damping in "
+    "seasheet run): only the wave damping of strip theory limits roll, which for a ship is a small part of its "
+    "real roll damping, so near the roll natural frequency the roll RAO (and the sway and yaw it drives) is far "
+    "too large; give a roll damping ratio (a fraction of critical) until viscous roll damping is modelled")
+
+
+def roll_undamped(ratio: float, headings_deg) -> bool:
+    """True when roll is excited (a heading off the centre line, sin β ≠ 0) and ``ratio`` adds no damping."""
+    beta = np.deg2rad(np.asarray(headings_deg, dtype=float))
+    return ratio <= 0 and bool(np.any(np.abs(np.sin(beta)) > 1e-9))
+
+
 def system_matrix(a: np.ndarray, b: np.ndarray, C: np.ndarray, M: np.ndarray, omega: np.ndarray) -> np.ndarray:
     """``−ω²(M + a) + iω b + C`` of (111): complex (n_c, 6, 6)."""
     w = omega[:, None, None]

@@ -236,3 +236,25 @@ def test_close_during_a_real_run(make_window, qtbot, cell, small):
     assert time.perf_counter() - t0 < 30.0  # waits at most for the batch in progress
     assert not w.run_controller().running()
     qtbot.wait(50)
+
+
+@needs_strip
+def test_roll_plot_warns_without_viscous_roll_damping(make_window, qtbot, small):
+    # issue 12 item 12: the run's undamped-roll note reaches the roll plot's title, and goes with damping
+    from tests.gui.conftest import set_cell
+
+    w = make_window(parts=1)
+    small(w)  # β 135°: roll is excited
+    w.plot_tabs.setCurrentWidget(w.tabs["Motions"])  # only the visible tab is drawn
+    title = lambda: w.tabs["Motions"].plots["roll"].titleLabel.text  # noqa: E731
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    assert bridge.roll_undamped(w.strip)
+    qtbot.waitUntil(lambda: bridge.ROLL_UNDAMPED_SHORT in title(), timeout=10000)
+    assert "#b45309" in title()  # shown as a warning, not a grey aside
+    assert bridge.ROLL_UNDAMPED_SHORT not in w.tabs["Motions"].plots["heave"].titleLabel.text
+    set_cell(w.m_opt, "roll_damping_ratio", "0.05")
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    assert not bridge.roll_undamped(w.strip)
+    qtbot.waitUntil(lambda: bridge.ROLL_UNDAMPED_SHORT not in title(), timeout=10000)

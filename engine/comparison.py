@@ -28,6 +28,26 @@ NONDIM_LABELS = {
     "rao_heave": "X3/ζ_a", "rao_pitch": "X5/(k0ζ_a)", "added_resistance": "R_AW/(ρgζ_a²B²/L)",
 }
 
+# The deviation bands, |formula − strip|/|strip| as a fraction: green up to the first, amber up to the second,
+# red beyond. The one definition the GUI's comparison table (gui/widgets.py, through gui/bridge.py) and the
+# Excel report's colours and legends (engine/report/excel.py) read.
+DEVIATION_BANDS = (0.10, 0.30)
+
+
+def deviation_band(dev) -> str:
+    """'green', 'amber' or 'red' for a deviation ``dev`` (a fraction, either sign); 'unknown' for NaN or None."""
+    if dev is None or not math.isfinite(dev):
+        return "unknown"
+    green, amber = DEVIATION_BANDS
+    a = abs(dev)
+    return "green" if a <= green else "amber" if a <= amber else "red"
+
+
+def deviation_legend() -> str:
+    """The bands in words, e.g. 'green within ±10 %, amber ±10-30 %, red beyond'."""
+    green, amber = (f"{100 * b:g}" for b in DEVIATION_BANDS)
+    return f"green within ±{green} %, amber ±{green}-{amber} %, red beyond"
+
 
 @dataclass(frozen=True)
 class Quantity:
@@ -97,6 +117,29 @@ class Comparison:
         """{name: RMS non-dimensional deviation over the whole grid}."""
         return {n: q.rms() for n, q in self.quantities.items()}
 
+    def __repr__(self) -> str:
+        """A few lines: the hull, the grid and the RMS deviations (the arrays: ``quantities``, ``to_markdown()``)."""
+        from .formulas.empirical import METHOD_NAMES
+
+        c = self.conditions
+        ar = METHOD_NAMES.get(self.ar_method, self.ar_method)
+
+        def span(values, fmt):
+            v = np.atleast_1d(np.asarray(values, float))
+            return fmt(v[0]) if v.size == 1 else f"{fmt(v.min())}-{fmt(v.max())}"
+
+        fn, beta, wl = (np.atleast_1d(np.asarray(a, float)) for a in (c.froude, c.headings_deg, c.wavelength_ratios))
+        rms = [f"{n} {q.rms():.3g}" for n, q in self.quantities.items()]
+        lines = [f"Comparison of {self.hull_name}: formula vs strip ({self.method.upper()} exciting forces; added "
+                 f"resistance {ar} vs strip, free body)",
+                 f"  grid: {fn.size} Fn ({span(fn, '{:g}'.format)}) × {beta.size} β ({span(beta, '{:g}°'.format)}) × "
+                 f"{wl.size} λ/L ({span(wl, '{:g}'.format)})",
+                 "  RMS deviation, formula − strip in seed 000's non-dimensional forms:"]
+        for i in range(0, len(rms), 6):
+            lines.append("    " + ", ".join(rms[i:i + 6]))
+        lines.append(f"  {len(self.notes)} note(s) in .notes; a table: .to_markdown(); one quantity: ['A33']")
+        return "\n".join(lines)
+
     def table(self, names=("A33", "A55", "B33", "B55", "E3S", "E5S"), speed=0, heading=0):
         """Rows (λ/L, name, formula, strip, formula − strip) in SI at one speed and heading index."""
         rows = []
@@ -134,7 +177,7 @@ class Comparison:
 _STRIP_GET = {
     "A33": lambda s, m: s.added_mass[..., 2, 2], "A55": lambda s, m: s.added_mass[..., 4, 4],
     "B33": lambda s, m: s.damping[..., 2, 2], "B55": lambda s, m: s.damping[..., 4, 4],
-    # scattering = total exciting − Froude-Krylov (seed 001 (69); THEORY.md)
+    # scattering = total exciting − Froude-Krylov (seed 001 (69))
     "E3S": lambda s, m: s.exciting(m)[..., 2] - s.froude_krylov[..., 2],
     "E5S": lambda s, m: s.exciting(m)[..., 4] - s.froude_krylov[..., 4],
     "E3FK": lambda s, m: s.froude_krylov[..., 2], "E5FK": lambda s, m: s.froude_krylov[..., 4],

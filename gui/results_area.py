@@ -266,6 +266,8 @@ class ResultsArea:
                     notes.append(self._strip_note())
                 elif has_s and zero_s:
                     notes.append("strip: 0 by symmetry (head or following seas on a port-starboard symmetric hull)")
+                if spec.key == "roll" and has_s and not zero_s and bridge.roll_undamped(self.strip):
+                    notes.insert(0, bridge.ROLL_UNDAMPED_SHORT)
                 tab.set_note(spec.key, "; ".join(notes))
             tab.set_axes(xlab, xunit, ylabels)
             tab.settle()

@@ -27,7 +27,7 @@ H' = −1/ζ' − KH):
     ∫ ∂(−2F_C)/∂n ds = 2 [F_S]_a^b
 
 atan2(X, Y) (Y > 0 on every panel) is continuous along a panel, so no branch bookkeeping is needed.
-On the cut X = 0 the kernel's mean value (THEORY.md trap 5) makes F_C right and F_S = 0.
+On the cut X = 0 the kernel's mean value (docs/bem2d.md, "Method") makes F_C right and F_S = 0.
 """
 
 from __future__ import annotations
@@ -222,6 +222,27 @@ def use_parallel():
         return os.getloadavg()[0] < (os.cpu_count() or 1) - 0.5
     except (AttributeError, OSError):  # no load average (Windows): assume a free machine
         return True
+
+
+def solver_cache_cold() -> bool:
+    """True when the assembly kernel this machine would use has no numba cache yet (its first call compiles
+    it and the kernels it inlines: about 20 s); checked cheaply by whether numba's cache index file exists.
+
+    False when the kernel is already compiled in this process, when its index file exists, and when it
+    cannot be told (no numba, or a numba that does not expose its cache).
+    """
+    import os
+
+    if not _HAVE_FUSED:
+        return False
+    kernel = _assemble_parallel if use_parallel() else _assemble_serial
+    if kernel.signatures:
+        return False
+    try:
+        index = kernel._cache._cache_file._index_path
+    except AttributeError:  # pragma: no cover - another numba's cache layout
+        return False
+    return not os.path.isfile(index)
 
 
 def section_groups(y, z):

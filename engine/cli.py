@@ -230,6 +230,15 @@ def _load(args):
     return hull, cond, opts, source
 
 
+def _warn_reversed(args, hull) -> None:
+    """A hull that looks bow-to-stern reversed: one warning line on stderr before anything is computed."""
+    from seasheet.engine.hull.offsets import reversed_note
+
+    note = reversed_note(hull)
+    if note and not getattr(args, "quiet", False):
+        print(f"seasheet: WARNING: {note}", file=sys.stderr)
+
+
 def _example(name):
     from seasheet import engine
 
@@ -379,6 +388,7 @@ def _run(args, argv) -> int:
     _check_text(args)
     _check_outputs(args)  # before any long computation
     hull, pcond, popts, source = _load(args)
+    _warn_reversed(args, hull)
     cond = _conditions(args, pcond)
     opts = _options(args, popts)
     notes = []
@@ -552,6 +562,7 @@ def _main(args, argv) -> int:
             _offsets_only(args, ("x_positive",))
             hull = _example(args.example) if args.example is not None else engine.load_hull(
                 args.hull, x_positive=args.x_positive or "forward")
+            _warn_reversed(args, hull)
             hs = hull.hydrostatics().as_dict()
             units = {k: u for k, (u, _doc) in engine.field_info(engine.Hydrostatics).items()}
             width = max(len(k) for k in hs)

@@ -196,6 +196,13 @@ def iter_strip(hull, conditions, options, rho=None):
 # the one table of names, units and seed forms, and engine.compare's pairing, for the plots (gui.curves)
 nondim_factor = variables.nondim_factor
 formula_value = comparison.formula_value
+def reversed_note(hull) -> str | None:
+    """The hull's warning that it looks bow-to-stern reversed (engine/hull/offsets.py), or None."""
+    from seasheet.engine.hull.offsets import reversed_note as note
+
+    return note(hull)
+
+
 # the roll plot's warning while a run has no viscous roll damping (its full text: the run's notes)
 ROLL_UNDAMPED_SHORT = "⚠ no viscous roll damping: roll near resonance far too large (roll_damping_ratio = 0)"
 

@@ -19,8 +19,25 @@ MAX_RECENT = 8
 DEFAULT_CONDITIONS = {"froude": (0.0, 0.15), "headings_deg": (180.0, 135.0), "wavelength_ratios": "0.3:3:28"}
 
 
+class Question(str):
+    """A question for ``confirm`` with its own answers: ``choices`` {answer: button label}, the last the
+    escape answer. It is a str, so a confirm callback that only reads the text keeps working."""
+
+    def __new__(cls, text: str, choices: dict[str, str]):
+        q = super().__new__(cls, text)
+        q.choices = dict(choices)
+        return q
+
+
 def default_confirm(parent, question: str) -> str:
-    """'save', 'discard' or 'cancel' from a message box."""
+    """'save', 'discard' or 'cancel' from a message box; a :class:`Question` offers its own choices."""
+    choices = getattr(question, "choices", None)
+    if choices:
+        box = QMessageBox(QMessageBox.Warning, "SeaSheet", str(question), QMessageBox.NoButton, parent)
+        roles = [QMessageBox.AcceptRole] + [QMessageBox.DestructiveRole] * (len(choices) - 2) + [QMessageBox.RejectRole]
+        buttons = {box.addButton(label, role): key for (key, label), role in zip(choices.items(), roles)}
+        box.exec()
+        return buttons.get(box.clickedButton(), list(choices)[-1])
     box = QMessageBox(QMessageBox.Warning, "SeaSheet", question,
                       QMessageBox.Save | QMessageBox.Discard | QMessageBox.Cancel, parent)
     r = box.exec()
@@ -248,10 +265,23 @@ class ProjectActions:
         """Load an offsets file (CSV/XLSX) as the hull, keeping the conditions typed."""
         vc, _ = self.m_cond.values()
         hull = bridge.load_hull(path, x_positive=x_positive, **kw)
-        if x_positive == "forward" and any("positive aft" in n for n in getattr(hull, "notes", ())):
+        if x_positive == "forward" and any(n.startswith("the file's header says x is positive aft")
+                                           for n in getattr(hull, "notes", ())):
             # the file's own header says x is positive aft (the S-175 layout): read it that way
             x_positive = "aft"
             hull = bridge.load_hull(path, x_positive=x_positive, **kw)
+        note = bridge.reversed_note(hull)
+        if note:  # a bulb at the stern or a transom at the bow: ask before taking it as it is
+            flipped = "aft" if x_positive == "forward" else "forward"
+            answer = self.confirm(Question(
+                f"{Path(path).name}: {note}.\n\nRead it with x positive {flipped} instead?",
+                {"reverse": f"Read x positive {flipped}", "keep": "Keep as read", "cancel": "Cancel import"}))
+            if answer == "cancel":
+                self.say(f"import of {Path(path).name} cancelled")
+                return None
+            if answer == "reverse":
+                x_positive = flipped
+                hull = bridge.load_hull(path, x_positive=x_positive, **kw)
         conds = {k: vc[k] for k in CONDITION_FIELDS if k in vc}
         self._set_hull(hull, {"kind": "file", "path": str(Path(path).absolute()), "x_positive": x_positive},
                        conditions=conds, rho=hull.rho)

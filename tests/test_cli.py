@@ -324,3 +324,19 @@ def test_solver_cache_cold_reads_numba_cache(tmp_path):
                           "print(influence.solver_cache_cold())"], env=env, capture_output=True, text=True,
                          check=True).stdout
     assert out.strip() == "True"
+
+
+def test_reversed_hull_warns_on_stderr(capsys):
+    # issue 12 item 9: the S-175 table read without --x-positive aft (its header says positive aft)
+    from pathlib import Path
+
+    path = str(Path(__file__).resolve().parents[1] / "resources" / "s175_offsets.csv")
+    code, _, err = _run(capsys, "run", "--hull", path, "--method", "formulas", "--wavelengths", "1")
+    assert code == 0
+    first = err.splitlines()[0]
+    assert first.startswith("seasheet: WARNING: this hull looks reversed") and "--x-positive aft" in first
+    code, _, err = _run(capsys, "hydrostatics", "--hull", path)
+    assert code == 0 and "WARNING: this hull looks reversed" in err
+    code, _, err = _run(capsys, "run", "--hull", path, "--x-positive", "aft", "--method", "formulas",
+                        "--wavelengths", "1")
+    assert code == 0 and "reversed" not in err

@@ -189,3 +189,27 @@ def test_s175_points_layout_from_xlsx(tmp_path, s175_path):
     a = engine.load_hull(path, x_positive="aft").hydrostatics()
     b = engine.load_hull(s175_path, x_positive="aft").hydrostatics()
     assert a.as_dict() == pytest.approx(b.as_dict(), rel=1e-6)  # the CSV stores 8-9 significant figures
+
+
+def test_a_reversed_s175_is_flagged_and_the_right_way_round_is_not():
+    # issue 12 item 9: resources/s175_offsets.csv is positive aft (its header; shared/data/README.md: station 24
+    # the FP with the bulbous bow, station 1 aft of the AP). Read forward, the bulb lands at the stern.
+    from pathlib import Path
+
+    from seasheet.engine.hull.offsets import REVERSED_NOTE_START, reversed_note
+
+    path = Path(__file__).resolve().parents[1] / "resources" / "s175_offsets.csv"
+    wrong = engine.load_hull(path)  # x_positive='forward'
+    note = reversed_note(wrong)
+    assert note is not None and note.startswith(REVERSED_NOTE_START) and wrong.notes[0] == note  # first
+    assert "bulb-shaped section at the aft end (station 24" in note
+    assert "transom-like section at the forward end (station 1" in note
+    assert "x_positive='aft'" in note and "--x-positive aft" in note
+    # the LCB of the README (2.55 m aft of midship) lands forward when read backwards
+    assert f"the LCB is {abs(wrong.hydrostatics().lcb):.3g} m forward of midship" in note
+    right = engine.load_hull(path, x_positive="aft")
+    assert reversed_note(right) is None
+    # the example hulls and the Wigley grid table (closed ends) are not flagged
+    for hull in [engine.example_hull(n) for n in engine.example_hulls()] + [
+            engine.load_hull(path.parent / "wigley_grid.csv")]:
+        assert reversed_note(hull) is None, hull.name

@@ -137,7 +137,11 @@ class Hull:
         self._section_spacing = section_spacing
         self._geo = geo
         self._mass_props = {"KG": KGv, "OG": OGv, "GM": GMv, "GML": GMLv, "LCG": float(LCG), **radii}
-        self._notes = tuple(dict.fromkeys(notes + list(getattr(shape, "notes", ()))))
+        from .offsets import REVERSED_NOTE_START
+
+        every = dict.fromkeys(notes + list(getattr(shape, "notes", ())))
+        # a likely reversed hull first: it changes how every other note and result reads
+        self._notes = tuple(sorted(every, key=lambda n: not n.startswith(REVERSED_NOTE_START)))
         self._panel_sets = {}  # (n_panels, spacing) -> PanelSet: one per discretisation (module note)
 
     @classmethod

@@ -70,13 +70,66 @@ def _polygon_props(y, zd):
     return abs(area), (mz if area >= 0 else -mz)
 
 
+# A note starting so says the hull is likely bow-to-stern reversed (engine.hull.reversed_note finds it).
+REVERSED_NOTE_START = "this hull looks reversed (bow and stern swapped)"
+
+
+def reversed_note(hull) -> str | None:
+    """The hull's reversal warning (a note starting with ``REVERSED_NOTE_START``), or None."""
+    return next((n for n in (getattr(hull, "notes", None) or ()) if str(n).startswith(REVERSED_NOTE_START)), None)
+
+
+def _end_kind(c, T) -> str | None:
+    """'bulb', 'transom' or None for an immersed end section ``c`` = (y, depth), keel → waterline.
+
+    A bulb is widest deep down: its greatest half-breadth is at least twice the waterline's and lies in
+    the lower half of the draught. A transom is shallow and widest at the waterline: its keel is less
+    than half the draught deep.
+    """
+    y, dep = np.asarray(c[0], float), np.asarray(c[1], float)
+    i = int(np.argmax(y))
+    if y[i] >= 2.0 * y[-1] and dep[i] >= 0.5 * T and y[i] > 0:
+        return "bulb"
+    if dep.max() < 0.5 * T and y[-1] >= 0.95 * y[i]:
+        return "transom"
+    return None
+
+
+def _reversed_note(xs, secs, half_area, labels, T, x_positive, integrals) -> str | None:
+    """The reversal warning when a bulb sits at the aft end or a transom at the forward end (and the other
+    end does not say the opposite), with the LCB (``integrals()['lcb']``) for the reader; None otherwise."""
+    amax = half_area.max()
+    kinds = [(_end_kind(secs[i], T) if secs[i] is not None and half_area[i] > 1e-3 * amax else None) for i in (0, -1)]
+    aft, fwd = kinds
+    why = []
+    if aft == "bulb" and fwd != "bulb":
+        y, dep = secs[0]
+        k = int(np.argmax(y))
+        why.append(f"a bulb-shaped section at the aft end (station {labels[0]}, x = {xs[0]:.6g} m: half-breadth "
+                   f"{y[k]:.3g} m at {dep[k]:.3g} m below the waterline against {y[-1]:.3g} m at the waterline)")
+    if fwd == "transom" and aft != "transom":
+        why.append(f"a shallow transom-like section at the forward end (station {labels[1]}, x = {xs[-1]:.6g} m, "
+                   f"{secs[-1][1].max():.3g} m deep)")
+    if not why:
+        return None
+    lcb = float(integrals()["lcb"])  # the hydrostatics' LCB
+    side = "forward" if lcb >= 0 else "aft"
+    text = f"{REVERSED_NOTE_START}: {' and '.join(why)}; the LCB is {abs(lcb):.3g} m {side} of midship"
+    if x_positive in ("forward", "aft"):
+        other = "aft" if x_positive == "forward" else "forward"
+        text += (f". The table was read with x positive {x_positive}; if its x is positive {other}, read it with "
+                 f"x_positive='{other}' (--x-positive {other} in seasheet run; the GUI asks on import)")
+    return text
+
+
 class OffsetShape(Shape):
     """A hull from sections of (y, z) points (z above base), cut at ``draft``; see the module docstring."""
 
     kind = "offsets"
 
-    def __init__(self, sections, draft, L, *, source="", notes=()):
-        """``sections``: list of (label, x, y, z) with x forward from midship, z above base (m)."""
+    def __init__(self, sections, draft, L, *, source="", notes=(), x_positive=None):
+        """``sections``: list of (label, x, y, z) with x forward from midship, z above base (m);
+        ``x_positive``: how the table's x was read, for the advice of a reversal warning (None: not a table)."""
         p = Problems()
         if not (finite_number(draft) and draft > 0):
             p.add("draft", draft, "a draught > 0 m (above the base line)")
@@ -195,6 +248,10 @@ class OffsetShape(Shape):
                 notes.append(f"{kind} at the {end} end (station {lab}, x = {xs[i]:.6g} m): immersed area "
                              f"{2 * half_area[i]:.4g} m², not a strip section "
                              "(end wall: StripOptions.end_terms, docs/strip.md 'Ends')")
+        labels = (cut[i0][0] if i0 == 0 else None, cut[i1][0] if i1 == len(cut) - 1 else None)
+        rev = _reversed_note(xs, secs, half_area, labels, T, x_positive, self.integrals)
+        if rev:
+            notes.insert(0, rev)  # first: it changes how every other note and result reads
         self.notes = tuple(notes)
 
     def _contours(self, x):
@@ -542,7 +599,7 @@ def _shape(secs, p: Problems, *, layout, source, draft, L, x_positive, x_origin,
         secs = [(lab, x + shift, y, z) for lab, x, y, z in secs]
     notes.insert(0, f"offsets ({layout} layout) from {source}")
     try:
-        shape = OffsetShape(secs, draft, L, source=source, notes=notes)
+        shape = OffsetShape(secs, draft, L, source=source, notes=notes, x_positive=x_positive)
     except InputError as exc:  # report the table's problems and the geometry's together
         if not p:
             raise

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from seasheet import engine
+from seasheet.gui import bridge
 
 RES = Path(__file__).resolve().parents[2] / "resources"
 
@@ -159,3 +160,33 @@ def test_import_a_points_file_into_the_grid_view(window, s175_path):
     assert window.offsets_view == "grid", window.offsets_note
     assert "interpolation" in window.offsets_note
     assert window.m_grid.rowCount() - 1 == len(window.m_off.sections())
+
+
+@pytest.mark.parametrize("answer, x_positive", [("reverse", "aft"), ("discard", "forward"), ("cancel", None)])
+def test_import_asks_when_the_hull_looks_reversed(window, answers, tmp_path, answer, x_positive):
+    # issue 12 item 9: resources/s175_offsets.csv without the header line that says "POSITIVE AFT", so
+    # nothing flips it: read forward, its bulb is at the stern, and the import asks through confirm
+    from seasheet.gui.project_actions import Question
+
+    rows = [ln for ln in (RES / "s175_offsets.csv").read_text(encoding="utf-8").splitlines()
+            if ln and not ln.startswith("#")]
+    path = tmp_path / "ship.csv"
+    path.write_text("# Lpp=175 m, T=9.5 m\n" + "\n".join(rows) + "\n", encoding="utf-8")
+    before = window.hull
+    answers.queue.append(answer)  # 'discard' (any other answer): keep the table as read
+    hull = window.import_offsets(path)
+    question = answers.asked[-1]
+    assert isinstance(question, Question) and "looks reversed" in question and "x positive aft" in question
+    assert set(question.choices) == {"reverse", "keep", "cancel"}
+    if x_positive is None:
+        assert hull is None and window.hull is before  # cancelled: the window keeps its hull
+        return
+    assert window.hull is hull and window.hull_source["x_positive"] == x_positive
+    assert (bridge.reversed_note(hull) is None) == (x_positive == "aft")
+
+
+def test_a_header_saying_positive_aft_is_followed_without_asking(window, answers):
+    # resources/s175_offsets.csv says "POSITIVE AFT" in its header: read so, the hull is the right way round
+    hull = window.import_offsets(RES / "s175_offsets.csv")
+    assert window.hull_source["x_positive"] == "aft" and bridge.reversed_note(hull) is None
+    assert answers.asked == []

@@ -36,6 +36,13 @@ def main(argv=None) -> int:
             file=sys.stderr,
         )
         return 2
+    from seasheet.gui import xcb_check  # before Qt: a missing xcb library aborts the process inside Qt
+
+    if xcb_check.uses_xcb():
+        missing = xcb_check.missing_libraries()
+        if missing:
+            print(xcb_check.message(missing), file=sys.stderr)
+            return 2
     from seasheet.gui.app import run_gui
 
     return run_gui(argv)

@@ -99,6 +99,7 @@ class ProjectActions:
                 self._offsets_from_hull()
             self.strip_parts, self.strip, self.strip_conditions = [], None, None
             self._sec_key = None
+            self.say_run("new hull: the strip side needs a run (▶ Run strip, F5)")  # not the old run's status
         finally:
             self._loading = False
         self._refresh_geometry()

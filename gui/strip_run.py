@@ -164,7 +164,7 @@ class StripRun:
         self.actions["run"].setEnabled(True)
         self.actions["cancel"].setEnabled(False)
         self.cancel_button.setEnabled(False)
-        self.progress.setFormat(f"strip: idle (longest GUI block {self.last_run_block_ms:.0f} ms)")
+        self.progress.setFormat("strip: idle")  # the GUI-block figure is the benchmarks', not the user's
         if not self._new_parts:
             self.redraw()  # no part arrived: the plots' notes go back from "running"
 

@@ -124,6 +124,8 @@ class HullView(QWidget):
         self.area = pg.PlotWidget(title="sectional area A(x)")
         self.area.setLabel("bottom", "x (forward from midship)", units="m")
         self.area.setLabel("left", "A", units="m²")
+        # pyqtgraph's SI prefix scales the number, not the square: 0.0341 m² showed as "34 mm²"
+        self.area.getAxis("left").enableAutoSIPrefix(False)
         self.wl = pg.PlotWidget(title="waterline half-breadth b(x)")
         self.wl.setLabel("bottom", "x (forward from midship)", units="m")
         self.wl.setLabel("left", "b", units="m")

@@ -277,3 +277,17 @@ def test_roll_plot_warns_without_viscous_roll_damping(make_window, qtbot, small)
         assert w.run_strip() is True
     assert not bridge.roll_undamped(w.strip)
     qtbot.waitUntil(lambda: bridge.ROLL_UNDAMPED_SHORT not in title(), timeout=10000)
+
+
+@needs_strip
+def test_status_is_for_the_user_and_follows_a_new_hull(make_window, qtbot, small):
+    # issue 12 item 7: the progress bar ended on "longest GUI block 485 ms" (a developer's metric), and the
+    # status kept "strip run finished" after a new hull was loaded
+    w = make_window(parts=1)
+    small(w)
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    assert "finished" in w.run_status.text()
+    assert "GUI block" not in w.progress.format() and "ms" not in w.progress.format()
+    w.load_example("box")
+    assert "finished" not in w.run_status.text() and "new hull" in w.run_status.text()

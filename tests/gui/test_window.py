@@ -442,3 +442,13 @@ def test_an_invalid_length_is_one_error(window, cell):
     assert set(problems) == {"L"}  # no knock-on on xf or LCG, which are checked against L
     assert cell(window.m_opt, "n_sections", "61")
     assert "Simpson" in window.m_opt.problems()["n_sections"] and "60 or 62" in window.m_opt.problems()["n_sections"]
+
+
+def test_hull_tab_area_axis_keeps_square_metres(make_window):
+    # issue 12 item 7: the Wigley midship area 0.0341 m² was labelled "34 mm²" (pyqtgraph's SI prefix
+    # scales by 1000, a square metre by 10⁶): the area axis shows m² as they are
+    w = make_window()
+    axis = w.hull_view.area.getAxis("left")
+    assert axis.autoSIPrefix is False
+    axis.setRange(0.0, 0.0341)
+    assert "mm" not in axis.labelString() and "m²" in axis.labelString()

@@ -70,7 +70,8 @@ class InputPanel:
         self.v_cond, self.v_opt = SheetView(self.m_cond), SheetView(self.m_opt)
         for name, v in (("Particulars", self.v_part), ("Mass", self.v_mass), ("Conditions", self.v_cond),
                         ("Strip options", self.v_opt)):
-            v.setColumnWidth(0, 80)
+            # the names' column fits its longest name (a fixed 80 px cut "headings_deg" to "headings_…")
+            v.setColumnWidth(0, max(80, v.sizeHintForColumn(0)))
             v.setColumnWidth(1, 55)
             v.setColumnWidth(2, 110)
             self.input_tabs.addTab(v, name)

@@ -452,3 +452,13 @@ def test_hull_tab_area_axis_keeps_square_metres(make_window):
     assert axis.autoSIPrefix is False
     axis.setRange(0.0, 0.0341)
     assert "mm" not in axis.labelString() and "m²" in axis.labelString()
+
+
+def test_input_names_are_not_clipped(make_window):
+    # issue 12 item 7: input names were cut ("headings_…", "waveleng…", "roll_damp…") by a fixed 80 px column
+    w = make_window()
+    for v, m in ((w.v_part, w.m_part), (w.v_mass, w.m_mass), (w.v_cond, w.m_cond), (w.v_opt, w.m_opt)):
+        fm = v.fontMetrics()
+        for row in range(m.rowCount()):
+            text = str(m.index(row, 0).data())
+            assert v.columnWidth(0) >= fm.horizontalAdvance(text), (text, v.columnWidth(0))

@@ -79,7 +79,10 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
 
     def _build_ui(self):
         self.setWindowTitle("SeaSheet")
-        self.resize(1500, 920)
+        # 1500 × 920 where the screen has room, else the screen's free area (a 1366 × 768 laptop, 1280 × 720)
+        screen = self.screen().availableGeometry() if self.screen() is not None else None
+        self.resize(1500 if screen is None else min(1500, screen.width()),
+                    920 if screen is None else min(920, screen.height()))
         left, right = self._build_inputs(), self._build_results()
         self.splitter = QSplitter(Qt.Horizontal)
         self.splitter.addWidget(left)

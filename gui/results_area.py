@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QComboBox, QLabel, QSplitter, QTabWidget, QToolBar, QVBoxLayout, QWidget
+from PySide6.QtWidgets import QComboBox, QLabel, QSizePolicy, QSplitter, QTabWidget, QToolBar, QVBoxLayout, QWidget
 
 from . import bridge, curves
 from .plots import PlotTab, SectionsTab
@@ -43,6 +43,8 @@ class ResultsArea:
         cl = QVBoxLayout(cmp_box)
         cl.setContentsMargins(0, 0, 0, 0)
         self.compare_label = QLabel("Formula vs strip at this condition")
+        self.compare_label.setWordWrap(True)  # a long title wraps instead of setting the window's width
+        self.compare_label.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Preferred)
         cl.addWidget(self.compare_label)
         self.compare = CompareTable()
         cl.addWidget(self.compare)

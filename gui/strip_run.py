@@ -9,7 +9,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from PySide6.QtWidgets import QLabel, QProgressBar, QPushButton
+from PySide6.QtWidgets import QLabel, QProgressBar, QPushButton, QSizePolicy
 
 from . import bridge
 from .widgets import BlockMeter
@@ -40,6 +40,10 @@ class StripRun:
         self.cancel_button.setEnabled(False)
         self.cancel_button.clicked.connect(self.cancel_strip)
         self.run_status = QLabel("strip: not run")
+        # long status texts give way instead of widening the window (the whole text is in the tooltip)
+        self.status.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Preferred)
+        self.status.setMinimumWidth(120)
+        self.progress.setMinimumWidth(240)
         sb.addWidget(self.status, 1)
         sb.addPermanentWidget(self.run_status)
         sb.addPermanentWidget(self.progress)
@@ -57,7 +61,7 @@ class StripRun:
 
     def say_run(self, text: str):
         """The strip run's status (beside the progress bar)."""
-        self.run_status.setText(text if len(text) < 90 else text[:87] + "…")
+        self.run_status.setText(text if len(text) < 60 else text[:57] + "…")  # whole in the tooltip
         self.run_status.setToolTip(text)
 
     def strip_jobs(self, hull, cond, opts, n_parts: int):

@@ -462,3 +462,19 @@ def test_input_names_are_not_clipped(make_window):
         for row in range(m.rowCount()):
             text = str(m.index(row, 0).data())
             assert v.columnWidth(0) >= fm.horizontalAdvance(text), (text, v.columnWidth(0))
+
+
+@pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()
+def test_window_fits_1280_by_720(make_window, qtbot):
+    # issue 12 item 6: the window could not shrink below 1414 px, so on a 1366 × 768 screen the status bar and
+    # the comparison table fell off; at 1280 × 720 both are inside the window
+    w = make_window()
+    assert w.minimumSizeHint().width() <= 1280 and w.minimumSizeHint().height() <= 720
+    w.show()
+    w.resize(1280, 720)
+    qtbot.waitUntil(lambda: w.width() == 1280 and w.height() == 720, timeout=5000)
+    qtbot.wait(100)  # the layouts follow the new size through the event loop
+    bar = w.statusBar().geometry()
+    assert bar.bottom() < w.height() and bar.right() < w.width()
+    table = w.compare.mapTo(w, w.compare.rect().bottomRight())
+    assert table.x() <= w.width() and table.y() <= w.height()

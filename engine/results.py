@@ -7,9 +7,9 @@ amplitudes per unit wave amplitude, phase referred to ζ_a e^{iω_e t} at O. For
 motions are about G unless a name says ``_o`` / ``about="O"``.
 
 A result never changes once built: its ``notes`` and ``failures`` are complete then, accessors return
-copies, and the steady forces come from the pure function :func:`engine.farfield.steady_forces`
-(cached once, on the far-field inputs), whose notes and failures :meth:`StripResult.steady` returns
-beside the values. ``to_xarray()`` gives the labelled dataset (names, units and long names from
+copies, and the steady forces come from the pure function :func:`engine.farfield.of_strip.strip_steady`
+over the far field's one cache (on the far-field inputs); :meth:`StripResult.steady` returns their notes
+and failures beside the values. The record imports nothing that computes (tests/test_architecture.py). ``to_xarray()`` gives the labelled dataset (names, units and long names from
 :mod:`engine.variables`); :func:`concat_results` joins runs that differ only in their wavelengths.
 """
 

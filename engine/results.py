@@ -9,8 +9,9 @@ motions are about G unless a name says ``_o`` / ``about="O"``.
 A result never changes once built: its ``notes`` and ``failures`` are complete then, accessors return
 copies, and the steady forces come from the pure function :func:`engine.farfield.of_strip.strip_steady`
 over the far field's one cache (on the far-field inputs); :meth:`StripResult.steady` returns their notes
-and failures beside the values. The record imports nothing that computes (tests/test_architecture.py). ``to_xarray()`` gives the labelled dataset (names, units and long names from
-:mod:`engine.variables`); :func:`concat_results` joins runs that differ only in their wavelengths.
+and failures beside the values. The record imports nothing that computes (tests/test_architecture.py).
+``to_xarray()`` gives the labelled dataset (names, units and long names from :mod:`engine.variables`);
+:func:`concat_results` joins runs that differ only in their wavelengths.
 """
 
 from __future__ import annotations

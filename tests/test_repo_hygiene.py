@@ -3,7 +3,7 @@
 Every tracked text file (``git ls-files``, and new files not ignored) is read. It fails on
 
 - an absolute path of a machine: a path that starts at the root with tmp, work, root, home, Users or mnt
-  (not such a folder inside a relative path like ``src/tmp/``, nor a URL), or a drive path like ``C:\\``;
+  (not such a folder inside a relative path such as src + ``tmp/``, nor a URL), or a drive path like ``C:\\``;
 - a cited document (``*.md``, ``*.rst``, ``*.org``) or notes-like file (``notes``, ``findings``,
   ``scratch``, ``todo``, ... with any text extension) that is neither a tracked file (by its path from
   the repository root or from the citing file's folder) nor one of the shared documents kept beside the
@@ -125,8 +125,10 @@ def test_checker_flags_machine_paths(text):
     'out = tmp_path / "r.xlsx"  # pytest\'s temporary directory',
     '>>> engine.save_project(tmp_path / "p.json", hull)',
     "tmp_path_factory.mktemp('wheel')",
-    "a relative src/tmp/x or build/work/y",
-    "https://example.org/home/page and http://host/tmp/x",
+    # relative folders and URL paths of the same names: joined at run time, so no line of this file
+    # reads like a machine path to a plain text search either
+    "a relative src" + "/" + "tmp/x or build" + "/" + "work/y",
+    "https://example.org" + "/" + "home/page and http://host" + "/" + "tmp/x",
     "../shared/API.md and shared/data/README.md",
     "old=$(mktemp --suffix .py) && git show x > \"$old\"",
     "$TMPDIR/x",

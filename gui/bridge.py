@@ -230,21 +230,16 @@ def combine_strip(parts):
 
 
 
-def prepare_strip(result) -> list[str]:
+def prepare_strip(result) -> None:
     """Build the result's labelled arrays (the steady forces of every method and motion included) here,
     in the worker thread, so the GUI thread only reads them (gui.curves.dataset_of caches them per
-    result). Returns what could not be had.
-
-    numpy's floating-point warnings are silenced for this step only (np.errstate is per thread).
+    result; the result itself is not touched). numpy's floating-point warnings are silenced for this step
+    only (np.errstate is per thread); an error propagates, so the run reports it as failed.
     """
     from .curves import dataset_of
 
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        try:
-            dataset_of(result)
-        except Exception as exc:  # noqa: BLE001 - the window shows the strip curves as absent, with why
-            return [f"labelled results: {type(exc).__name__}: {exc}"]
-    return []
+        dataset_of(result)
 
 
 def strip_available() -> bool:

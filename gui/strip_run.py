@@ -78,7 +78,7 @@ class StripRun:
         forces and other lazily computed quantities, so the GUI thread never computes them."""
         result = yield from bridge.iter_strip(hull, cond, opts)
         yield bridge.Progress(1, 1, "steady forces")
-        result.gui_missing = bridge.prepare_strip(result)
+        bridge.prepare_strip(result)  # a failure here fails the job, and the run says why
         return result
 
     def run_strip(self) -> bool:

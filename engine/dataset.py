@@ -1,6 +1,6 @@
 """Labelled results as ``xarray.Dataset``: building them, NetCDF files and long tables.
 
-Every result's ``to_xarray()`` builds its dataset with :func:`build`, labelled from
+Every result's ``to_xarray()`` is its :func:`label` arrays as a Dataset, labelled from
 :mod:`engine.variables`. Complex values stay complex in memory; in a NetCDF file they are split along
 a dimension ``complex`` with coordinates ``"re"``, ``"im"``, as Capytaine does
 (``capytaine.io.xarray.separate_complex_values``), and :func:`read_netcdf` joins them again. The files
@@ -107,11 +107,6 @@ def label(arrays: dict, coords: dict, *, dofs: dict | None = None, methods=None,
             dims, value = value
         out[name] = (tuple(dims), value)
     return Labelled(out, index, coords, {"convention": CONVENTION, **(attributes or {})})
-
-
-def build(arrays: dict, coords: dict, **kw):
-    """The labelled xarray.Dataset of a result: :func:`label` (same arguments), then ``to_xarray()``."""
-    return label(arrays, coords, **kw).to_xarray()
 
 
 def split_complex(ds):

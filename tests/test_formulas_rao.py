@@ -86,8 +86,10 @@ def test_long_wave_limit_box_quasi_static(beta_deg):
 def test_long_wave_pitch_of_a_ship_shows_the_rectangle_limitation():
     # For a ship the rectangle (4.9) of length C_w L has I = B(C_w L)³/12 < the real waterplane's, so
     # the quasi-static pitch tends to (I_rect/(∇ GM_L))·k cos β, not k cos β: recorded in docs/formulas.md.
+    # The rectangle is waterplane="rectangle" since issue 20 (the default power-law waterline removes this).
     p = engine.Particulars(**WIGLEY)
-    r = solve(p, engine.Conditions(froude=0.0, headings_deg=180.0, wavelength_ratios=400.0), rho=1000.0)
+    r = solve(p, engine.Conditions(froude=0.0, headings_deg=180.0, wavelength_ratios=400.0), rho=1000.0,
+              waterplane="rectangle")
     k = 2 * math.pi / 800.0
     s = r.restoring
     _, x5 = rao_mod.heave_pitch_rao(0.0, r.mass, r.inertia55, 0, 0, 0, 0, s.C33, s.C35, s.C53, s.C55, r.E3FK, r.E5FK)

@@ -21,10 +21,11 @@ from . import froude_krylov as _fk
 from . import radiation as _rad
 from . import scattering as _sc
 from .rao import heave_pitch_rao
+from .restoring import moment_scale as _moment_scale
 from .restoring import restoring as _restoring
 from .result import CONVENTION, LABELS, FormulaResult, engine_phase
 
-__all__ = ["solve_formulas", "FormulaResult", "LABELS", "CONVENTION", "EXTRAPOLATIONS"]
+__all__ = ["solve_formulas", "FormulaResult", "LABELS", "CONVENTION", "EXTRAPOLATIONS", "WATERPLANES"]
 
 
 def _range_note(what, symbol, values, lo, hi, where=""):
@@ -49,9 +50,11 @@ def _full(a, shape):
 
 
 EXTRAPOLATIONS = ("seed", "hold")
+WATERPLANES = _fk.WATERPLANES  # ("power-law", "rectangle"): the FK forms' waterline
 
 
-def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="seed") -> FormulaResult:
+def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="seed",
+                   waterplane="power-law") -> FormulaResult:
     """Evaluate seed 000's closed forms and the derived pieces for ``particulars`` over ``conditions``.
 
     Every point of the (n_speed, n_heading, n_wavelength) grid is evaluated at once (numpy, no loop
@@ -73,6 +76,13 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
         (2.9), (2.10), (3.11), (4.12) as printed; ``'hold'`` holds them at the nearer end of their
         range, which keeps the long-wave limits (heave RAO → 1) that the printed polynomials lose
         (docs/formulas.md section 8). Both warn outside the ranges.
+    waterplane : {'power-law', 'rectangle'}, default 'power-law'
+        The waterline breadth distribution of the Froude-Krylov force and moment: ``'power-law'`` the
+        waterline (2.4) that seed 000 uses for A33 and A55, its moment scaled to the restoring's ∇·GM_L,
+        so that the exciting moment and the restoring balance in long waves (docs/formulas.md (F7)-(F13));
+        ``'rectangle'`` the rectangle (4.9) of area B·L·C_w (the first version's (F5), (F6)). E3S and E5S
+        keep seed 000's rectangle (4.9) as printed either way. A box (C_w = 1) gives the same numbers
+        with both when GM_L is its BM_L.
 
     Returns
     -------
@@ -85,7 +95,8 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
     ------
     engine.InputError
         Impossible inputs, every problem named: invalid particulars, ``conditions`` that is not an
-        ``engine.Conditions``, an unknown ``extrapolation``, ``rho`` or ``g`` not finite and > 0.
+        ``engine.Conditions``, an unknown ``extrapolation`` or ``waterplane``, ``rho`` or ``g`` not finite
+        and > 0.
 
     Warns
     -----
@@ -120,6 +131,9 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
         problems.add("conditions", type(conditions).__name__, "an engine.Conditions")
     if extrapolation not in EXTRAPOLATIONS:
         problems.add("extrapolation", extrapolation, "'seed' (as printed) or 'hold' (corrections held at the range ends)")
+    if not (isinstance(waterplane, str) and waterplane in WATERPLANES):
+        problems.add("waterplane", waterplane, "'power-law' (the waterline (2.4), the default) or 'rectangle' "
+                     "(seed 000's (4.9)) for the Froude-Krylov forces")
     for name, val in (("rho", rho), ("g", g)):
         if val is not None and not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
             problems.add(name, val, "a finite value > 0 (or None for the default)")
@@ -132,10 +146,10 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
     problems.raise_if_any()
     rho, g = constants.resolve(rho, g)
     with np.errstate(divide="ignore", invalid="ignore"):  # NaN only where ω_e = 0, reported in notes
-        return _solve(particulars, conditions, rho, g, extrapolation)
+        return _solve(particulars, conditions, rho, g, extrapolation, waterplane)
 
 
-def _solve(p, conditions, rho, g, extrapolation="seed") -> FormulaResult:
+def _solve(p, conditions, rho, g, extrapolation="seed", waterplane="power-law") -> FormulaResult:
     """The grid evaluation behind :func:`solve_formulas` (inputs already validated)."""
     L, B, d, Cb, Cw, xf = p.L, p.B, p.d, p.Cb, p.Cw, p.xf
     Cvp = Cb / Cw
@@ -183,11 +197,32 @@ def _solve(p, conditions, rho, g, extrapolation="seed") -> FormulaResult:
                            "the nearer end of 0.5-1.5 (extrapolation='hold')")
     A33, A55, B33, B55 = _rad.radiation_coefficients(L, B, d, Cb, Cw, K, omega_e, rho, hold=hold)
 
-    # scattering (4.10), (4.11) and Froude-Krylov (F5), (F6), seed 000's frame, per unit ζ' at G
+    # restoring (R1)-(R5); its ∇·GM_L also scales the power-law FK moment (F13)
+    rest = _restoring(p, rho, g)
+    assumptions.extend(rest.assumptions)
+
+    # scattering (4.10), (4.11) on the rectangle (4.9) as printed, and Froude-Krylov on the chosen
+    # waterline: (F5), (F6) or (F12) with (F13); seed 000's frame, per unit ζ' at G
     ratio = omega_es / omega[None, None, :]  # signed ω_e/ω of (4.5): the a33 part ∝ ω_e, the b33 part ∝ |ω_e|
     factors = _fk.waterplane_factors(k, b3, L, B, d, Cb, Cw, xf)  # (1, n_heading, n_wavelength)
     s3, s5 = _sc.scattering(k, ratio, b3, lam3, L, B, d, Cb, Cw, xf, factors=factors, hold=hold)
-    f3, f5 = _fk.froude_krylov(k, b3, L, B, d, Cb, Cw, xf, factors=factors)
+    if waterplane == "power-law":
+        scale = _moment_scale(rest, p)
+        fk_factors = _fk.waterplane_factors(k, b3, L, B, d, Cb, Cw, xf, waterplane, scale)
+        assumptions.append(
+            f"Froude-Krylov force and moment on the power-law waterline (2.4), n = C_w/(1 − C_w) = "
+            f"{Cw / (1.0 - Cw):.4g}, its moment scaled by ∇·GM_L/I_L = {scale:.4g} to the restoring's GM_L "
+            f"(docs/formulas.md (F12), (F13)); E3S, E5S on seed 000's rectangle (4.9)"
+            if Cw < 1.0 else
+            f"Froude-Krylov force and moment on the power-law waterline (2.4), here (C_w = 1) the rectangle, its "
+            f"moment scaled by ∇·GM_L/I_L = {scale:.4g} to the restoring's GM_L (docs/formulas.md (F13))")
+    else:
+        scale = 1.0
+        fk_factors = factors
+        assumptions.append("Froude-Krylov force and moment on seed 000's rectangle (4.9) (waterplane='rectangle'): "
+                           "in long waves the pitch moment carries the rectangle's inertia B(C_w L)³/12, not the "
+                           "restoring's (docs/formulas.md section 6)")
+    f3, f5 = _fk.froude_krylov(k, b3, L, B, d, Cb, Cw, xf, factors=fk_factors)
     f1, f2 = rho * g * B * L, rho * g * B * L**2
     seed = {"E3S": s3 * f1, "E5S": s5 * f2, "E3FK": f3 * f1, "E5FK": f5 * f2}
     # beam sea (4.15) fed by the formula A33, B33 (ω_e = ω at β = 90°)
@@ -195,9 +230,7 @@ def _solve(p, conditions, rho, g, extrapolation="seed") -> FormulaResult:
     KB33 = K * B33 / (rho * B * L * omega_e)
     seed["E3S_beam"] = _sc.scattering_beam_sea(k, KA33, KB33, B, d, Cvp) * f1
 
-    # restoring, mass, RAO (M1)-(M4)
-    rest = _restoring(p, rho, g)
-    assumptions.extend(rest.assumptions)
+    # mass, RAO (M1)-(M4)
     mass = rho * rest.volume
     if math.isfinite(p.kyy):
         kyy = p.kyy
@@ -230,5 +263,5 @@ def _solve(p, conditions, rho, g, extrapolation="seed") -> FormulaResult:
         E3S=eng["E3S"], E5S=eng["E5S"], E3FK=eng["E3FK"], E5FK=eng["E5FK"], E3S_beam=eng["E3S_beam"],
         rao_heave=eng["rao_heave"], rao_pitch=eng["rao_pitch"],
         restoring=rest, mass=mass, inertia55=inertia, kyy=kyy,
-        notes=notes, assumptions=assumptions, seed_frame=seed,
+        notes=notes, assumptions=assumptions, seed_frame=seed, waterplane=waterplane, fk_moment_scale=scale,
     )

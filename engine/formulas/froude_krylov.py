@@ -1,14 +1,22 @@
 """Froude-Krylov heave force and pitch moment under seed 000's assumptions (derived: docs/formulas.md).
 
 Seed 000 quotes its FK closed forms from an earlier report we do not have; these are re-derived with
-exactly the assumptions its scattering force (4.7)-(4.11) uses: a rectangular waterplane of area
-B·L·C_w centred at the LCF (4.9), the Smith factor at the equivalent draught d·C_vp, and the beam-wise
-factor (2/k̄_w)·sin(k̄_w/2). Frame: seed 000 (x from G forward, z up, per unit upward elevation at G).
+the assumptions its scattering force (4.7)-(4.11) uses: the Smith factor at the equivalent draught
+d·C_vp and the beam-wise factor (2/k̄_w)·sin(k̄_w/2), over one of two waterline breadth distributions
+centred at the LCF: the rectangle (4.9) of area B·L·C_w ((F5), (F6)), or the power-law waterline (2.4)
+that seed 000 uses for A33 and A55 ((F7)-(F12), the default of ``solve_formulas``). Frame: seed 000
+(x from G forward, z up, per unit upward elevation at G).
 """
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
+from scipy.special import roots_jacobi
+
+# The waterline breadth distributions of the FK forms (solve_formulas' ``waterplane``).
+WATERPLANES = ("power-law", "rectangle")
 
 
 def _sin_over(t):
@@ -50,20 +58,101 @@ def rect_pitch_bracket(kl, Cw, xf_bar):
     return 0.5 * Cw**2 * _j1(t) + 1j * xf_bar * rect_heave_integral(kl, Cw)
 
 
-def waterplane_factors(k, beta, L, B, d, Cb, Cw, xf):
-    """(c, H, P): c = e^{−kdC_vp − i k̄_l x̄_f}·(2/k̄_w) sin(k̄_w/2), H of (4.10), P of (4.11).
+# Power-law waterline (2.4) about the LCF, ξ = (x − LCF)/L: B̄_w = 1 − (2|ξ|)^n, n = C_w/(1 − C_w).
+# Its moments need I_n(a) = ∫_0^1 u^n e^{iau} du (docs (F8)), by Gauss-Jacobi quadrature with the weight
+# u^n: exact for polynomials of degree 2N − 1 in u, so for the entire e^{iau} the error falls like
+# (|a|/4)^{2N}/(2N)!; N = 40 + |a|max/2 keeps it below 1e-14 (tests/test_formulas_fk_power_law.py
+# against mpmath, |a| up to 60, n from 0.5 to 999). For n > JACOBI_MAX_N (C_w > 0.998) the nodes'
+# normalisation overflows and the convergent series (F9) is used instead (no cancellation while |a| < n).
+JACOBI_MAX_N = 500.0
+JACOBI_MIN_NODES = 40
 
-    The factors shared by the FK forms (F5), (F6) and the scattering forms (4.10), (4.11).
-    # k, beta: broadcast together, e.g. (1, n_heading, n_wavelength).
+
+@functools.lru_cache(maxsize=64)
+def _jacobi_nodes(n: float, n_nodes: int):
+    """(u, w): nodes on [0, 1] and weights with Σ w f(u) ≈ ∫_0^1 u^n f(u) du (Gauss-Jacobi, β = n)."""
+    x, w = roots_jacobi(n_nodes, 0.0, n)
+    return 0.5 * (1.0 + x), w / w.sum() / (n + 1.0)  # Σw = 2^{n+1}/(n+1): normalised, no 2^{-(n+1)}
+
+
+def _series_moment(a, n, tol=1e-17, max_terms=2000):
+    """I_n(a) = e^{ia}/(n+1)·Σ_m (−ia)^m/((n+2)⋯(n+m+1)): docs (F9), for large n (terms fall while |a| < n)."""
+    a = np.asarray(a, dtype=float)
+    term = np.ones(a.shape, complex)
+    total = term.copy()
+    for m in range(1, max_terms):
+        term = term * (-1j * a) / (n + m + 1.0)
+        total += term
+        if np.all(np.abs(term) < tol):
+            break
+    return np.exp(1j * a) * total / (n + 1.0)
+
+
+def power_law_moments(a, n):
+    """(I_n(a), I_{n+1}(a)), I_n(a) = ∫_0^1 u^n e^{iau} du, a real (any shape): docs (F8), (F9).
+
+    Gauss-Jacobi quadrature with the weight u^n for n ≤ JACOBI_MAX_N (nodes: 40 + max|a|/2), the series
+    (F9) above. # a: any shape; returns two complex arrays of that shape.
+    """
+    a = np.asarray(a, dtype=float)
+    n = float(n)
+    if n > JACOBI_MAX_N:
+        return _series_moment(a, n), _series_moment(a, n + 1.0)
+    amax = float(np.max(np.abs(a))) if a.size else 0.0
+    u, w = _jacobi_nodes(n, JACOBI_MIN_NODES + int(np.ceil(0.5 * amax)))
+    e = np.exp(1j * a[..., None] * u)  # (..., n_nodes)
+    return e @ w, e @ (w * u)
+
+
+def power_law_integrals(kl, Cw):
+    """(H, M) of the power-law waterline (2.4) about the LCF, κ = k̄_l = kL cos β: docs (F7), (F10).
+
+    H(κ) = ∫ B̄_w(ξ) e^{−iκξ} dξ = sinc(κ/2) − Re I_n(κ/2)           (real, even in κ)
+    M(κ) = ∫ ξ B̄_w(ξ) sin(κξ) dξ = ½[j1(κ/2) − Im I_{n+1}(κ/2)]     (real, odd in κ)
+    so that ∫ B̄_w e^{−iκξ} dξ = H and ∫ ξ B̄_w e^{−iκξ} dξ = −iM. C_w = 1 (a box) gives the rectangle's
+    (F2), (F3) exactly. Long waves: H → C_w, M → κ·I_L/(BL³) with (R4)'s I_L.
+    """
+    kl = np.asarray(kl, dtype=float)
+    if Cw >= 1.0:
+        return rect_heave_integral(kl, 1.0), 0.5 * _j1(0.5 * kl)
+    half = 0.5 * kl
+    i0, i1 = power_law_moments(half, Cw / (1.0 - Cw))
+    return _sin_over(half) - i0.real, 0.5 * (_j1(half) - i1.imag)
+
+
+def power_law_pitch_bracket(kl, Cw, xf_bar, moment_scale=1.0):
+    """(H, P), P = s·M + i x̄_f H on the power-law waterline (2.4): docs (F11).
+
+    With x̄ from G, ∫ x̄ B̄_w e^{−ik̄_l x̄} dx̄ = −iP·e^{−ik̄_l x̄_f} (unscaled, s = 1), as for the rectangle.
+
+    ``moment_scale`` s multiplies the distribution's odd moment M (its second moment in long waves) so
+    that it carries ∇·GM_L (docs (F13)); s = 1 is the waterline (2.4) itself.
+    """
+    h, m = power_law_integrals(kl, Cw)
+    return h, moment_scale * m + 1j * xf_bar * h
+
+
+def waterplane_factors(k, beta, L, B, d, Cb, Cw, xf, waterplane="rectangle", moment_scale=1.0):
+    """(c, H, P): c = e^{−kdC_vp − i k̄_l x̄_f}·(2/k̄_w) sin(k̄_w/2) (F1) and the waterline's H, P.
+
+    ``waterplane="rectangle"``: H, P of the rectangle (4.9), (F2), (F3), shared by the FK forms (F5),
+    (F6) and the scattering forms (4.10), (4.11); ``"power-law"``: H, P of the waterline (2.4), (F7),
+    (F11), with the odd moment scaled by ``moment_scale`` (F13). # k, beta: broadcast together, e.g.
+    (1, n_heading, n_wavelength).
     """
     k = np.asarray(k, dtype=float)
     kl = k * L * np.cos(beta)
     c = np.exp(-k * d * (Cb / Cw) - 1j * kl * (xf / L)) * beam_factor(k * B * np.sin(beta))
+    if waterplane == "power-law":
+        h, pb = power_law_pitch_bracket(kl, Cw, xf / L, moment_scale)
+        return c, h, pb
     return c, rect_heave_integral(kl, Cw), rect_pitch_bracket(kl, Cw, xf / L)
 
 
 def froude_krylov(k, beta, L, B, d, Cb, Cw, xf, factors=None):
-    """E3FK/(ρgζ_aBL) and E5FK/(ρgζ_aBL²) in seed 000's frame: docs/formulas.md (F5), (F6).
+    """E3FK/(ρgζ_aBL) and E5FK/(ρgζ_aBL²) in seed 000's frame: docs/formulas.md (F5), (F6), (F12).
+
+    ``factors`` from :func:`waterplane_factors` choose the waterline (the rectangle (4.9) when None).
 
     k = ω²/g the wave number, beta the heading in rad (180° head), broadcast together,
     # k, beta: (n_speed, n_heading, n_wavelength). xf = LCF − LCG in m. No ω_e/ω factor: the FK

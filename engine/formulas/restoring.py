@@ -31,6 +31,16 @@ def inertia_power_law(Cw) -> float:
     return 1.0 / 12.0 - (0.0 if math.isinf(n) else 1.0 / (4.0 * (n + 3.0)))
 
 
+def moment_scale(rest: Restoring, p) -> float:
+    """s = ∇·GM_L/I_L, I_L the power-law waterline's (R4): the FK moment's scale (docs (F13)).
+
+    Multiplying the power-law distribution's odd moment by s gives the exciting moment in long waves the
+    second moment ∇·GM_L that the restoring (R3) carries, so that both come from one waterplane model:
+    s = 1 when GM_L is the waterline's own BM_L (GM_L not given and KG unknown, or a box with G at B).
+    """
+    return rest.volume * rest.GML / (inertia_power_law(p.Cw) * p.B * p.L**3)
+
+
 def kb_morrish(d: float, Cb: float, Cw: float) -> float:
     """KB ≈ d(5/6 − C_b/(3C_w)) (Morrish's estimate; docs (R5)). Exact for a box (d/2)."""
     return d * (5.0 / 6.0 - Cb / (3.0 * Cw))

@@ -23,8 +23,8 @@ LABELS = {
     "E3S": ("Heave scattering force E3S per wave amplitude (seed 000 (4.10))", "N/m"),
     "E5S": ("Pitch scattering moment E5S about G per wave amplitude (seed 000 (4.11))", "N·m/m"),
     "E3S_beam": ("Beam-sea heave scattering force (seed 000 (4.15))", "N/m"),
-    "E3FK": ("Heave Froude-Krylov force per wave amplitude (docs/formulas.md (F5))", "N/m"),
-    "E5FK": ("Pitch Froude-Krylov moment about G per wave amplitude (docs/formulas.md (F6))", "N·m/m"),
+    "E3FK": ("Heave Froude-Krylov force per wave amplitude (docs/formulas.md (F5) or (F12))", "N/m"),
+    "E5FK": ("Pitch Froude-Krylov moment about G per wave amplitude (docs/formulas.md (F6) or (F12))", "N·m/m"),
     "E3": ("Heave exciting force E3FK + E3S", "N/m"),
     "E5": ("Pitch exciting moment E5FK + E5S about G", "N·m/m"),
     "rao_heave": ("Heave RAO (formula 2-DOF, + down)", "m/m"),
@@ -92,6 +92,8 @@ class FormulaResult:
     A35: np.ndarray = None  # heave-pitch added-mass coupling about G, −x_f·A33 (docs/formulas.md (M4)); = A53
     B35: np.ndarray = None  # heave-pitch damping coupling about G, −x_f·B33 (M4); = B53
     labels: dict = field(default_factory=lambda: dict(LABELS))
+    waterplane: str = "power-law"  # the FK forms' waterline: 'power-law' (2.4) or 'rectangle' (4.9)
+    fk_moment_scale: float = 1.0  # s = ∇·GM_L/I_L of the power-law FK moment (docs/formulas.md (F13)); 1 for 'rectangle'
     convention: str = CONVENTION
 
     @property
@@ -257,7 +259,8 @@ class FormulaResult:
                       "g": self.g, "L": float(self.particulars.L), "B": float(self.particulars.B),
                       "mass": float(self.mass), "inertia55": float(self.inertia55), "kyy": float(self.kyy),
                       "C33": float(r.C33), "C35": float(r.C35), "C53": float(r.C53), "C55": float(r.C55),
-                      "notes": notes, "assumptions": list(self.assumptions)}
+                      "notes": notes, "assumptions": list(self.assumptions), "waterplane": self.waterplane,
+                      "fk_moment_scale": float(self.fk_moment_scale)}
         return label(arrays, coords, dofs={"influenced_dof": ("heave", "pitch"), "dof": ("heave", "pitch")},
                      resistance_methods=methods, attributes=attributes)
 

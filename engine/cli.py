@@ -128,6 +128,11 @@ def _run_parser(sub) -> None:
                    help="the formula corrections outside their fitted ranges (2π/(KL) and λ/L from 0.5 to 1.5): "
                         "'seed' evaluates them as printed (default), 'hold' holds each at the nearer range end, "
                         "which keeps the long-wave limits; identical inside the ranges (the GUI's toolbar switch)")
+    m.add_argument("--waterplane", choices=("power-law", "rectangle"), default="power-law",
+                   help="the waterline of the formula Froude-Krylov force and moment: 'power-law' (seed 000's "
+                        "(2.4), the one its A33 and A55 use; its moment carries the restoring's GM_L, so the pitch "
+                        "RAO tends to k cos β in long waves; default) or 'rectangle' (seed 000's (4.9)); E3S and "
+                        "E5S keep the rectangle (4.9) either way (docs/formulas.md section 4)")
 
     o = r.add_argument_group("outputs")
     o.add_argument("--xlsx", metavar="FILE", help="write the Excel report (summary, tables, charts)")
@@ -396,7 +401,8 @@ def _run(args, argv) -> int:
     if args.method in ("formulas", "both"):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            formula = engine.solve_formulas(hull.particulars, cond, rho=hull.rho, extrapolation=args.extrapolation)
+            formula = engine.solve_formulas(hull.particulars, cond, rho=hull.rho, extrapolation=args.extrapolation,
+                                            waterplane=args.waterplane)
         for w in caught:
             text = str(w.message).strip().splitlines()[0]
             if not any(text in n for n in notes):

@@ -86,6 +86,13 @@ class ResultsArea:
         tb2.addWidget(lab)
         tb2.addWidget(self.extrap)
         self.extrap.currentIndexChanged.connect(lambda _i: self.set_extrapolation(self.extrap.currentData()))
+        self.waterplane_label = QLabel(" FK: power-law (2.4)")  # engine.solve_formulas' default waterplane
+        self.waterplane_label.setToolTip(
+            "The formula side's Froude-Krylov force and moment are integrated over seed 000's power-law waterline "
+            "(2.4),\nthe one its A33 and A55 use, with the moment scaled to the restoring's GM_L, so the formula "
+            "pitch RAO\ntends to k cos β in long waves (docs/formulas.md section 4; `seasheet run --waterplane "
+            "rectangle`\ngives seed 000's rectangle (4.9)). E3S and E5S keep the rectangle (4.9) as printed.")
+        tb2.addWidget(self.waterplane_label)
         self.speed.currentIndexChanged.connect(self._schedule_formulas)
         self.heading.currentIndexChanged.connect(self._schedule_formulas)
         self.addToolBarBreak()

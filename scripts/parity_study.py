@@ -24,6 +24,8 @@ from seasheet import engine
 
 LAMBDAS = [0.5, 0.7, 1.0, 1.5]
 QUANTITIES = ("A33", "A55", "B33", "B55", "E3S", "E5S", "E3FK", "E5FK", "rao_heave", "rao_pitch")
+WATERPLANE_QUANTITIES = ("E3FK", "E5FK", "rao_heave", "rao_pitch")  # what issue 20's FK waterline changes
+LONG_LAMBDAS = [2.0, 3.0, 5.0, 10.0]
 
 
 def hulls(n_sections):
@@ -92,6 +94,11 @@ def run(n_sections):
             warnings.simplefilter("ignore")
             cmp = engine.compare(hull, conds)
         timing[name] = time.perf_counter() - t0
+        # issue 20: the same strip result against the formulas with seed 000's rectangle (4.9) FK ("before")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            rect = engine.compare(hull, conds, strip=cmp.strip, formulas=engine.solve_formulas(
+                hull.particulars, conds, rho=hull.rho, waterplane="rectangle"))
         fn0 = np.zeros(cmp["A33"].formula.shape, bool)
         fn0[0] = True
         not_beam = np.zeros_like(fn0)
@@ -103,6 +110,8 @@ def run(n_sections):
         for q in ("E3S", "E5S", "E3FK", "E5FK", "rao_heave", "rao_pitch"):
             r[q] = cmp[q].rms(not_beam), cmp[q].rms_relative(not_beam)
         r["E3S_beam"] = cmp["E3S_beam"].rms(beam), cmp["E3S_beam"].rms_relative(beam)
+        r["before"] = {q: (rect[q].rms(not_beam), rect[q].rms_relative(not_beam)) for q in WATERPLANE_QUANTITIES}
+        r["fk_moment_scale"] = cmp.formulas.fk_moment_scale
         # empirical added resistance (formula side) against the strip's free-body EXACT value, at speed
         head = np.zeros_like(fn0)
         head[1, 0] = True  # Fn 0.15, β 180°
@@ -135,28 +144,64 @@ def fmt_c(v):
     return f"{v.real:.4g}{v.imag:+.4g}i" if np.iscomplexobj(v) else f"{float(v):.4g}"
 
 
-def long_waves():
-    """Formula RAOs ("seed" and "hold" extrapolation) against strip in long waves: box and Wigley, Fn 0, β 180°."""
-    lams = [2.0, 3.0, 4.0]
+def long_waves(n_sections):
+    """Issue 20: |X3| and |X5|/k, formula (both waterplanes, both extrapolations) against strip, λ/L 2-10."""
+    lams = np.array(LONG_LAMBDAS)
     c = engine.Conditions(froude=0.0, headings_deg=180.0, wavelength_ratios=lams)
     out = ["## Long waves: the formula RAO against strip (outside the fitted ranges)", "",
-           "Fn 0, β 180°, λ/L 2, 3, 4; strip with 20 sections and 12 panels. \"seed\": the corrections as printed; "
-           "\"hold\": held at the ends of their fitted ranges (docs/formulas.md section 8). Long-wave limits: "
-           "X3 → 1, X5/(kζ_a) → −i for the engine's head seas.", "",
-           "| hull | quantity | seed | hold | strip |", "|---|---|---|---|---|"]
-    for name, h in (("box 10 x 2 x 0.5 m", engine.box_hull(10.0, 2.0, 0.5, n_sections=20, OG=0.25, kyy=2.5)),
-                    ("Wigley 2 x 0.3 x 0.125 m", engine.wigley_hull(2.0, 0.3, 0.125, n_sections=20))):
-        s = engine.solve_strip(h, c, engine.StripOptions(n_panels=12))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            fs = engine.solve_formulas(h, c)
-            fh = engine.solve_formulas(h, c, extrapolation="hold")
-        k = 2 * np.pi / (np.array(lams) * h.particulars.L)
-        for q, a, b, st in (("X3/ζ_a", fs.rao_heave, fh.rao_heave, s.rao()[..., 2]),
-                            ("X5/(kζ_a)", fs.rao_pitch / k, fh.rao_pitch / k, s.rao()[..., 4] / k)):
-            cells = [", ".join(fmt_c(complex(v)) for v in np.ravel(x)) for x in (a, b, st)]
-            out.append(f"| {name} | {q} | " + " | ".join(cells) + " |")
+           f"Fn 0, β 180°, λ/L {', '.join(f'{v:g}' for v in lams)}; strip with the default StripOptions and the "
+           f"hulls of the table above ({n_sections} sections). Magnitudes abs(X3)/ζ_a and abs(X5)/(kζ_a) (both → 1 in long "
+           "waves). Formula columns: FK waterline 'rectangle' (4.9) or 'power-law' (2.4) (the default since issue "
+           "20), each with extrapolation 'seed' (the corrections as printed, the default) or 'hold' (held at the ends "
+           "of their fitted ranges, docs/formulas.md section 8).", "",
+           "| hull | quantity | λ/L | strip | rectangle, seed | rectangle, hold | power-law, seed | power-law, hold |",
+           "|---|---|---|---|---|---|---|---|"]
+    hs = hulls(n_sections)
+    for name in ("modified Wigley (seed 001 Fig. 5)", "S-175 (ITTC offsets)", "synthesized Cb 0.70 Cw 0.80",
+                 "box 10 x 2 x 0.5 m"):
+        h = hs[name]
+        s = engine.solve_strip(h, c)
+        k = 2 * np.pi / (lams * h.particulars.L)
+        cols = [(np.abs(s.rao()[0, 0, :, 2]), np.abs(s.rao()[0, 0, :, 4]) / k)]
+        for wp in ("rectangle", "power-law"):
+            for ex in ("seed", "hold"):
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    f = engine.solve_formulas(h, c, extrapolation=ex, waterplane=wp)
+                cols.append((np.abs(f.rao_heave[0, 0]), np.abs(f.rao_pitch[0, 0]) / k))
+        for qi, q in enumerate(("abs(X3)/ζ_a", "abs(X5)/(kζ_a)")):
+            for li, lam in enumerate(lams):
+                out.append(f"| {name} | {q} | {lam:g} | " + " | ".join(f"{col[qi][li]:.3f}" for col in cols) + " |")
     return out + [""]
+
+
+def waterplane_section(rows):
+    """Issue 20: E3FK, E5FK and the RAOs with the rectangle (4.9) FK (before) and the power-law (2.4) (after)."""
+    out = ["## Issue 20: the Froude-Krylov waterline, before and after", "",
+           "The same strip results and points as the first table (β 180° and 135°, Fn 0 and 0.15, λ/L 0.5-1.5); "
+           "formulas with `waterplane=\"rectangle\"` (seed 000's (4.9), the first version: before) and the default "
+           "`waterplane=\"power-law\"` (the waterline (2.4) with the moment scaled by s = ∇·GM_L/I_L, "
+           "docs/formulas.md (F7)-(F13): after). E3S and E5S are the same in both (the rectangle (4.9) as printed). "
+           "Cells: RMS deviation (relative RMS).", "",
+           "| hull | s | " + " | ".join(f"{q} before | {q} after" for q in WATERPLANE_QUANTITIES) + " |",
+           "|---|---|" + "---|---|" * len(WATERPLANE_QUANTITIES)]
+    med_b = {q: [] for q in WATERPLANE_QUANTITIES}
+    med_a = {q: [] for q in WATERPLANE_QUANTITIES}
+    for name, _p, r in rows:
+        cells = []
+        for q in WATERPLANE_QUANTITIES:
+            (ab, rb), (aa, ra) = r["before"][q], r[q]
+            med_b[q].append(rb)
+            med_a[q].append(ra)
+            cells += [f"{ab:.3g} ({rb:.0%})", f"{aa:.3g} ({ra:.0%})"]
+        out.append(f"| {name} | {r['fk_moment_scale']:.3f} | " + " | ".join(cells) + " |")
+    out.append("| median relative RMS | | " + " | ".join(
+        f"{float(np.median(med_b[q])):.0%} | {float(np.median(med_a[q])):.0%}" for q in WATERPLANE_QUANTITIES) + " |")
+    out += ["", "Pooled RMS of the non-dimensional deviations over all hulls and points, before → after: "
+            + "; ".join(f"{q} {float(np.sqrt(np.mean(np.square([r['before'][q][0] for _, _, r in rows])))):.3g} → "
+                        f"{float(np.sqrt(np.mean(np.square([r[q][0] for _, _, r in rows])))):.3g}"
+                        for q in WATERPLANE_QUANTITIES) + ".", ""]
+    return out
 
 
 def review(rows, tables):
@@ -237,7 +282,8 @@ def write(out, conds, rows, tables, timing, n_sections, elapsed):
         f"{elapsed:.0f} s in all). Strip: `engine.solve_strip`, default StripOptions (end_terms 'include': immersed "
         f"end walls and transom terms), {n_sections} sections for the "
         "analytic and synthesized hulls (the S-175 keeps its offsets' stations); formulas: `engine.solve_formulas` "
-        "on each hull's `particulars`.",
+        "on each hull's `particulars` with its defaults (extrapolation 'seed', waterplane 'power-law' since "
+        "issue 20; the section 'Issue 20' below has the rectangle (4.9) beside it).",
         "",
         "Conventions: SI, engine axes, about G, per unit wave amplitude. Deviations are taken in seed 000's "
         "non-dimensional forms: K·A33/(ρBL), K·A55/(ρBL³), K·B33/(ρBLω_e), K·B55/(ρBL³ω_e), E3/(ρgζ_aBL), "
@@ -268,7 +314,8 @@ def write(out, conds, rows, tables, timing, n_sections, elapsed):
     order = sorted(med, key=med.get)
     lines += ["", "Quantities from best to worst by the median relative RMS over the hulls: "
               + ", ".join(f"{c} {med[c]:.0%}" for c in order) + "."]
-    lines += ["", "### Where the scattering deviation comes from", "",
+    lines += [""] + waterplane_section(rows)
+    lines += ["### Where the scattering deviation comes from", "",
               "Relative RMS of E3S and E5S (β 180° and 135°) split by speed, for the formula as printed and for "
               "the same formula with the hull's own waterline B̄_w(x̄)² integrated in (4.7), (4.8) instead of the "
               "rectangle (4.9) (`own_waterline_scattering` in the script; the (4.12) corrections, d_e and ω_e/ω "
@@ -316,7 +363,7 @@ def write(out, conds, rows, tables, timing, n_sections, elapsed):
         lines.append("")
         lines.append("Formula-side notes for this hull: " + "; ".join(cmp.notes[:6]))
         lines.append("")
-        lines += long_waves()
+        lines += long_waves(n_sections)
         lines += review(rows, tables)
     with open(out, "w", encoding="utf-8") as fh:
         fh.write("\n".join(lines))

@@ -340,3 +340,35 @@ def test_reversed_hull_warns_on_stderr(capsys):
     code, _, err = _run(capsys, "run", "--hull", path, "--x-positive", "aft", "--method", "formulas",
                         "--wavelengths", "1")
     assert code == 0 and "reversed" not in err
+
+
+# ---------------------------------------------------------------- issue 20: the formula FK waterline
+
+def test_waterplane_switch_reaches_the_formulas_and_the_report(capsys, tmp_path):
+    # --waterplane is engine.solve_formulas(waterplane=...): the E5FK rows equal its values; the report's
+    # methods line names the waterline used
+    with pytest.raises(SystemExit):
+        cli.main(["run", "--help"])
+    assert "--waterplane {power-law,rectangle}" in capsys.readouterr().out
+    wl = [0.8, 2.0]
+    hull = engine.example_hull("modified-wigley")
+    got = {}
+    for mode in ("power-law", "rectangle"):
+        path = tmp_path / f"{mode}.json"
+        code, out, _ = _run(capsys, "run", "--example", "modified-wigley", "--method", "formulas", "--wavelengths",
+                            *map(str, wl), "--waterplane", mode, "--json", str(path), "--csv", "-", "-q")
+        assert code == 0
+        assert f"waterplane '{mode}'" in path.read_text()
+        rows = report.read_csv(out)
+        got[mode] = np.array([complex(float(r["real"]), float(r["imag"])) for r in rows
+                              if r["key"] == "formula.exciting.E5FK"])
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", engine.RangeWarning)
+            want = engine.solve_formulas(hull.particulars, engine.Conditions(froude=cli.DEFAULT_FROUDE, headings_deg=180,
+                                                                             wavelength_ratios=wl),
+                                         rho=hull.rho, waterplane=mode).E5FK[0, 0]
+        np.testing.assert_allclose(got[mode], want, rtol=1e-12)
+    assert not np.allclose(got["power-law"], got["rectangle"], rtol=1e-3)
+    with pytest.raises(SystemExit) as ex:
+        cli.main(["run", "--example", "box", "--method", "formulas", "--waterplane", "ellipse"])
+    assert ex.value.code == 2 and "--waterplane: invalid choice: 'ellipse'" in capsys.readouterr().err

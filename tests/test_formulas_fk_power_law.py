@@ -89,20 +89,20 @@ def test_solve_formulas_power_law_fk_against_mpmath_on_a_grid():
 def test_moments_against_the_hypergeometric_closed_forms(n, a):
     # (F8): Re I_n(a) = 1F2((n+1)/2; 1/2, (n+3)/2; −a²/4)/(n+1),
     #       Im I_{n+1}(a) = a·1F2((n+3)/2; 3/2, (n+5)/2; −a²/4)/(n+3)
-    i0, i1 = fk.power_law_moments(np.array([a]), n)
+    re0, im1 = fk.power_law_moments(np.array([a]), n)
     with mp.workdps(40):
         z = -mp.mpf(a) ** 2 / 4
         c = mp.hyp1f2((n + 1) / 2, 0.5, (n + 3) / 2, z) / (n + 1)
         s = a * mp.hyp1f2((n + 3) / 2, 1.5, (n + 5) / 2, z) / (n + 3)
-    assert abs(i0[0].real - float(c)) < 1e-13
-    assert abs(i1[0].imag - float(s)) < 1e-13
+    assert abs(re0[0] - float(c)) < 1e-13
+    assert abs(im1[0] - float(s)) < 1e-13
 
 
 def test_series_branch_agrees_with_gauss_jacobi():
     # (F9) is used above JACOBI_MAX_N; both are valid at n = 300 and must agree there
     a = np.linspace(-40.0, 40.0, 81)
     q0, q1 = fk.power_law_moments(a, 300.0)
-    s0, s1 = fk._series_moment(a, 300.0), fk._series_moment(a, 301.0)
+    s0, s1 = fk._series_moment(a, 300.0).real, fk._series_moment(a, 301.0).imag
     np.testing.assert_allclose(q0, s0, rtol=0, atol=1e-15)
     np.testing.assert_allclose(q1, s1, rtol=0, atol=1e-15)
     assert fk.JACOBI_MAX_N < 300.0 * 2  # the branch switch lies above this overlap's n

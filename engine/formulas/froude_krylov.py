@@ -89,19 +89,20 @@ def _series_moment(a, n, tol=1e-17, max_terms=2000):
 
 
 def power_law_moments(a, n):
-    """(I_n(a), I_{n+1}(a)), I_n(a) = ∫_0^1 u^n e^{iau} du, a real (any shape): docs (F8), (F9).
+    """(Re I_n(a), Im I_{n+1}(a)), I_n(a) = ∫_0^1 u^n e^{iau} du, a real (any shape): docs (F8), (F9).
 
-    Gauss-Jacobi quadrature with the weight u^n for n ≤ JACOBI_MAX_N (nodes: 40 + max|a|/2), the series
-    (F9) above. # a: any shape; returns two complex arrays of that shape.
+    = (∫_0^1 u^n cos(au) du, ∫_0^1 u^{n+1} sin(au) du). Gauss-Jacobi quadrature with the weight u^n for
+    n ≤ JACOBI_MAX_N (nodes: 40 + max|a|/2), the series (F9) above. # a: any shape; two real arrays of it.
     """
     a = np.asarray(a, dtype=float)
     n = float(n)
     if n > JACOBI_MAX_N:
-        return _series_moment(a, n), _series_moment(a, n + 1.0)
+        return _series_moment(a, n).real, _series_moment(a, n + 1.0).imag
     amax = float(np.max(np.abs(a))) if a.size else 0.0
     u, w = _jacobi_nodes(n, JACOBI_MIN_NODES + int(np.ceil(0.5 * amax)))
-    e = np.exp(1j * a[..., None] * u)  # (..., n_nodes)
-    return e @ w, e @ (w * u)
+    au = a[..., None] * u  # (..., n_nodes)
+    # einsum, not @: a BLAS call per grid costs more than the sums here
+    return np.einsum("...j,j->...", np.cos(au), w), np.einsum("...j,j->...", np.sin(au), w * u)
 
 
 def power_law_integrals(kl, Cw):
@@ -116,8 +117,8 @@ def power_law_integrals(kl, Cw):
     if Cw >= 1.0:
         return rect_heave_integral(kl, 1.0), 0.5 * _j1(0.5 * kl)
     half = 0.5 * kl
-    i0, i1 = power_law_moments(half, Cw / (1.0 - Cw))
-    return _sin_over(half) - i0.real, 0.5 * (_j1(half) - i1.imag)
+    cos_n, sin_n1 = power_law_moments(half, Cw / (1.0 - Cw))
+    return _sin_over(half) - cos_n, 0.5 * (_j1(half) - sin_n1)
 
 
 def power_law_pitch_bracket(kl, Cw, xf_bar, moment_scale=1.0):

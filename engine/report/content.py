@@ -348,7 +348,7 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
                                 "Matsui, Shinomoto & Sugimoto (seed 000): A33, A55, B33, B55, E3S, E5S; "
                                 "Froude-Krylov forces, restoring and the heave/pitch RAO derived under the same "
                                 "assumptions; added resistance by STAwave-2 (ITTC 7.5-04-01-01.1) and "
-                                "Liu & Papanikolaou (2020, Ocean Eng. 206)."))
+                                "Liu & Papanikolaou (2020, Ocean Eng. 206)." + _waterplane_text(formula)))
         _gather_formula(content, formula, shape)
     if strip is not None:
         content.methods.append(("Strip theory",
@@ -359,6 +359,17 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
         _gather_strip(content, strip, shape)
     _gather_comparisons(content, formula, strip)
     return content
+
+
+def _waterplane_text(fr) -> str:
+    """The formula Froude-Krylov waterline in one sentence (engine.solve_formulas' ``waterplane``), or ''."""
+    wp = getattr(fr, "waterplane", None)
+    if wp == "power-law":
+        return (" Froude-Krylov force and moment on the power-law waterline (2.4), the moment scaled to the "
+                "restoring's GM_L (waterplane 'power-law'); E3S, E5S on the rectangle (4.9).")
+    if wp == "rectangle":
+        return " Froude-Krylov force and moment on the rectangle (4.9) (waterplane 'rectangle')."
+    return ""
 
 
 def _gather_formula(c: ReportContent, fr, shape) -> None:

@@ -107,3 +107,20 @@ def test_table_colours_use_the_engine_bands(monkeypatch, qtbot, bands):
     table = CompareTable()
     qtbot.addWidget(table)
     assert f"green within ±{100 * green:g} %, amber ±{100 * green:g}-{100 * amber:g} %" in table.toolTip()
+
+
+@pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()
+def test_the_formula_waterline_is_shown_and_is_the_one_used(make_window, qtbot):
+    # issue 20: the toolbar names the Froude-Krylov waterline of the formula side, and it is the one the
+    # window's formula result carries (engine.solve_formulas' default, waterplane="power-law"); it stays in
+    # the toolbar (not its overflow menu) at the 1280 × 720 of docs/window_1280x720.png
+    w = make_window()
+    w.show()
+    w.resize(1280, 720)
+    qtbot.waitUntil(lambda: w.width() == 1280 and w.height() == 720, timeout=5000)
+    qtbot.wait(100)  # the toolbar lays out its widgets through the event loop
+    _grid, fres, _ = w.formula
+    assert fres.waterplane == "power-law"
+    assert w.waterplane_label.text().strip() == "FK: power-law (2.4)"
+    assert w.waterplane_label.isVisible() and w.extrap.isVisible()
+    assert "rectangle (4.9)" in w.waterplane_label.toolTip()

@@ -181,7 +181,7 @@ def quasi_static_errors(hull_or_p, lam=40.0):
 def test_quasi_static_limits_for_every_hull_of_the_parity_set():
     # THEORY.md: X3 → 1, X5/(kζ_a) → i cos β (engine frame) in long waves; issue 20 asks 1 % at λ/L 40.
     # Measured (docs/formulas.md section 6): 0.3-0.7 % in X3, 0.1-0.5 % in X5 for the ten hulls with
-    # x_f = 0; the rectangle (4.9) gave 77-92 % of the pitch limit for the ships.
+    # x_f = 0; the rectangle (4.9) gave 77-99 % of the pitch limit for the ships (77 % for the Wigleys).
     worst = {}
     for name, hull in _parity_hulls().items():
         e3, e5 = quasi_static_errors(hull)

@@ -84,8 +84,8 @@ def test_solve_formulas_power_law_fk_against_mpmath_on_a_grid():
     assert worst < 1e-12
 
 
-@pytest.mark.parametrize("n", [0.6, 2.2627, 9.0, 120.0])
-@pytest.mark.parametrize("a", [0.0, 0.3, 4.0, 25.0, -7.5])
+@pytest.mark.parametrize("n", [0.6, 2.2627, 9.0, 120.0, 400.0, 999.0])  # 999: the series branch (F9)
+@pytest.mark.parametrize("a", [0.0, 0.3, 4.0, 25.0, -7.5, 60.0])
 def test_moments_against_the_hypergeometric_closed_forms(n, a):
     # (F8): Re I_n(a) = 1F2((n+1)/2; 1/2, (n+3)/2; −a²/4)/(n+1),
     #       Im I_{n+1}(a) = a·1F2((n+3)/2; 3/2, (n+5)/2; −a²/4)/(n+3)

@@ -60,10 +60,10 @@ def rect_pitch_bracket(kl, Cw, xf_bar):
 
 # Power-law waterline (2.4) about the LCF, ξ = (x − LCF)/L: B̄_w = 1 − (2|ξ|)^n, n = C_w/(1 − C_w).
 # Its moments need I_n(a) = ∫_0^1 u^n e^{iau} du (docs (F8)), by Gauss-Jacobi quadrature with the weight
-# u^n: exact for polynomials of degree 2N − 1 in u, so for the entire e^{iau} the error falls like
-# (|a|/4)^{2N}/(2N)!; N = 40 + |a|max/2 keeps it below 1e-14 (tests/test_formulas_fk_power_law.py
-# against mpmath, |a| up to 60, n from 0.5 to 999). For n > JACOBI_MAX_N (C_w > 0.998) the nodes'
-# normalisation overflows and the convergent series (F9) is used instead (no cancellation while |a| < n).
+# u^n: exact for polynomials of degree 2N − 1 in u, so for the entire e^{iau} the error falls roughly like
+# (|a|/4)^{2N}/(2N)!; N = 40 + |a|max/2 keeps it near 1e-15 (tests/test_formulas_fk_power_law.py against
+# mpmath: |a| up to 60, n from 0.6 to 999). For n > JACOBI_MAX_N (C_w > 0.998) the nodes' normalisation
+# overflows and the convergent series (F9) is used instead (no cancellation while |a| < n).
 JACOBI_MAX_N = 500.0
 JACOBI_MIN_NODES = 40
 

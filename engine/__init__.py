@@ -37,6 +37,9 @@ _EXPORTS = {
     "load_project": ".hull",
     "Project": ".hull",
     "hull_from_particulars": ".hull",
+    "load_mesh": ".hull.mesh_import",  # STL/OBJ hulls (docs/interop.md)
+    "import_mesh": ".hull.mesh_import",
+    "load_pdstrip_hull": ".hull.pdstrip_geometry",
     # one section (2D)
     "Section": ".bem2d",
     "SectionResult": ".bem2d",

@@ -230,8 +230,9 @@ def _override_notes(stored: Hull, given: dict, source: str) -> list[str]:
 
 def load_hull(path, *, draft=None, KG=None, LCG=None, kxx=None, kyy=None, kzz=None, rho=None,
               x_positive="forward", x_origin="midship", OG=None, GM=None, L=None, n_sections=None,
-              section_spacing=None, name=None) -> Hull:
-    """A hull from a project file (.json) or an offsets table (.csv, .xlsx).
+              section_spacing=None, name=None, forward_axis="+x", up_axis="+z", mesh_units="m",
+              stations=None) -> Hull:
+    """A hull from a project (.json), offsets (.csv, .xlsx), a mesh (.stl, .obj) or PDStrip geometry (.out).
 
     Keywords supply what the file lacks; for a project file they replace the stored values, and each
     replaced value is named in the hull's ``notes`` (as are a ``draft`` or ``L`` that differ from an
@@ -264,6 +265,9 @@ def load_hull(path, *, draft=None, KG=None, LCG=None, kxx=None, kyy=None, kzz=No
         Station spacing (offsets default ``'uniform'``; a project keeps its own).
     name : str, optional
         The hull's name (offsets default: the file's stem).
+    forward_axis, up_axis, mesh_units, stations
+        A mesh's axes toward the bow and upward ('+x', '-x', '+y', '-y', '+z', '-z'), its unit ('m', 'mm',
+        'cm', 'km', 'in', 'ft') and the stations it is sliced at (engine/hull/mesh_import.py). Meshes only.
 
     Returns
     -------
@@ -308,7 +312,24 @@ def load_hull(path, *, draft=None, KG=None, LCG=None, kxx=None, kyy=None, kzz=No
                                       section_spacing or hull.section_spacing)
         return hull
     if not p.is_file():
-        raise InputError.single("path", str(path), "an existing .json, .csv or .xlsx file")
+        raise InputError.single("path", str(path), "an existing .json, .csv, .xlsx, .stl, .obj or PDStrip .out file")
+    if p.suffix.lower() in (".stl", ".obj", ".out"):  # a mesh or PDStrip's geometry: docs/interop.md
+        if x_positive != "forward":
+            raise InputError.single("x_positive", x_positive, "'forward' for a mesh or a PDStrip file (a mesh "
+                                    "takes forward_axis; PDStrip's x is forward)")
+        kw = dict(name=name, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy, kzz=kzz,
+                  n_sections=40 if n_sections is None else n_sections, section_spacing=section_spacing or "uniform")
+        if p.suffix.lower() == ".out":
+            from .pdstrip_geometry import load_pdstrip_hull
+
+            return load_pdstrip_hull(p, draft=draft, L=L, x_origin=x_origin, **kw)
+        from .mesh_import import load_mesh
+
+        if x_origin != "midship":
+            raise InputError.single("x_origin", x_origin, "'midship' for a mesh (midship: the middle of its "
+                                    "wetted length)")
+        return load_mesh(p, draught=draft, L=L, forward_axis=forward_axis, up_axis=up_axis, mesh_units=mesh_units,
+                         stations=stations, **kw)
     shape = load_offsets(p, draft=draft, L=L, x_positive=x_positive, x_origin=x_origin)
     return Hull(shape, name=name or p.stem, rho=rho, KG=KG, OG=OG, GM=GM, LCG=LCG, kxx=kxx, kyy=kyy, kzz=kzz,
                 n_sections=40 if n_sections is None else n_sections, section_spacing=section_spacing or "uniform")

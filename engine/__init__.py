@@ -67,6 +67,8 @@ _EXPORTS = {
     "write_excel": ".report",
     "write_json": ".report",
     "write_csv": ".report",
+    "write_wamit": ".export",  # WAMIT .1/.3/.4 and OrcaFlex RAOs (docs/interop.md)
+    "write_orcaflex": ".export",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

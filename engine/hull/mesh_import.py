@@ -400,8 +400,9 @@ def check_units_and_axes(V, F, *, z_water, forward_axis, up_axis, mesh_units, cl
     lo, hi = LENGTH_RANGE_M
     p = Problems()
     if not lo <= L <= hi:
-        fits = [u for u, f in UNITS.items() if lo <= L / UNITS[mesh_units] * f <= hi]
-        hint = f"; read in {' or '.join(repr(u) for u in fits)} it would be" if fits else ""
+        fits = [f"{u!r} ({L / UNITS[mesh_units] * f:.4g} m)" for u, f in UNITS.items()
+                if lo <= L / UNITS[mesh_units] * f <= hi]
+        hint = f"; it is in range read in {' or '.join(fits)}" if fits else ""
         p.add("mesh_units", mesh_units, f"the units of the mesh's coordinates: its length along {forward_axis} is "
               f"{L:.6g} m in {mesh_units!r}, outside the {lo:g}-{hi:g} m of a ship or a model{hint}")
     p.raise_if_any()

@@ -18,6 +18,9 @@ EXIT_OK, EXIT_INTERNAL, EXIT_INPUT, EXIT_IO, EXIT_CANCELLED, EXIT_PARTIAL = 0, 1
 DEFAULT_FROUDE = 0.15
 DEFAULT_HEADING = 180.0
 DEFAULT_WL_RANGE = (0.3, 3.0, 28)
+AXES = ("+x", "-x", "+y", "-y", "+z", "-z")  # a mesh's axes (engine/hull/mesh_import.py)
+MESH_UNITS = ("m", "mm", "cm", "km", "in", "ft")
+MESH_OPTIONS = {"stations": "stations", "forward_axis": "forward_axis", "up_axis": "up_axis", "mesh_units": "mesh_units"}
 
 EXIT_CODES_HELP = """\
 exit codes:
@@ -42,6 +45,8 @@ examples:
   seasheet run --hull ../shared/data/s175_offsets.csv --x-positive aft --KG 9.55 --kyy 42 \\
                --wl-range 0.4 2.0 17 --xlsx s175.xlsx --json s175.json
   seasheet run --example s175 --method formulas --extrapolation hold --headings 0 --csv -
+  seasheet run --hull hull.stl --draught 9.5 --forward-axis +x --up-axis +z --mesh-units mm --KG 9.55 \
+               --method strip --froude 0 --headings 180 135 90 --wamit out/hull --orcaflex out/hull.yml
 
 seed 000 is Matsui, Shinomoto & Sugimoto's simplified formulas (the formula side); seed 001 is
 Kashiwagi's Improved New Strip Method (the strip side). The first strip run compiles the solver
@@ -84,14 +89,15 @@ def _run_parser(sub) -> None:
     src.add_argument("--example", metavar="NAME", help="an example hull (list them with 'seasheet examples')")
     src.add_argument("--project", metavar="FILE", help="a SeaSheet project (.json): hull, conditions and strip "
                      "options; options given here override the project's")
-    src.add_argument("--hull", metavar="OFFSETS", help="an offsets table (.csv or .xlsx; z above base) or a "
-                     "project file (.json, hull only)")
+    src.add_argument("--hull", metavar="OFFSETS", help="an offsets table (.csv or .xlsx; z above base), a "
+                     "project file (.json, hull only), a mesh (.stl, .obj: sliced into sections, docs/interop.md) "
+                     "or a PDStrip geometry file (.out)")
     g.add_argument("--x-positive", choices=("forward", "aft"), default=None,
                    help="direction of positive x in the offsets table (default forward; the S-175 file needs aft)")
     g.add_argument("--x-origin", choices=("midship", "ap", "fp"), default=None,
                    help="origin of x in the offsets table (default midship)")
-    g.add_argument("--draft", type=float, metavar="M", help="draught to cut the offsets at, m (default: the "
-                   "file's T= header)")
+    g.add_argument("--draft", "--draught", type=float, metavar="M", help="draught to cut the offsets or the mesh "
+                   "at, m (default: the file's T= header; a mesh: above its lowest point, level trim)")
     g.add_argument("--length", type=float, metavar="M", help="length between perpendiculars of the offsets, m "
                    "(when the file has no Lpp= header)")
     for name, text in (("KG", "height of G above the keel, m"), ("GM", "transverse metacentric height, m "
@@ -101,6 +107,13 @@ def _run_parser(sub) -> None:
         g.add_argument(f"--{name}", type=float, metavar="M", help=text)
     g.add_argument("--rho", type=float, metavar="KG/M3", help="water density, kg/m³ (default: the hull's; "
                    "sea water 1025)")
+    g.add_argument("--stations", type=int, metavar="N", help="a mesh (--hull FILE.stl/.obj): stations to slice it "
+                   "at, evenly over its wetted length (default 51)")
+    g.add_argument("--forward-axis", choices=AXES, default=None, help="a mesh: its axis pointing to the bow "
+                   "(default +x)")
+    g.add_argument("--up-axis", choices=AXES, default=None, help="a mesh: its axis pointing up (default +z)")
+    g.add_argument("--mesh-units", choices=MESH_UNITS, default=None, help="a mesh: the unit of its coordinates "
+                   "(default m)")
 
     c = r.add_argument_group("conditions")
     c.add_argument("--froude", type=float, nargs="+", metavar="FN",
@@ -135,6 +148,10 @@ def _run_parser(sub) -> None:
     o.add_argument("--csv", metavar="FILE", help="write the CSV export (long format, one row per value); "
                    "'-' for stdout")
     o.add_argument("--title", help="report title (default 'SeaSheet report: <hull name>')")
+    o.add_argument("--wamit", metavar="PREFIX", help="write WAMIT-style PREFIX.1, .3, .4 and PREFIX.conventions.txt "
+                   "(zero speed: --froude must include 0; strip theory; docs/interop.md)")
+    o.add_argument("--orcaflex", metavar="FILE", help="write an OrcaFlex vessel-type displacement RAO table (YAML; "
+                   "zero speed: --froude must include 0; strip theory; docs/interop.md)")
     p = o.add_mutually_exclusive_group()
     p.add_argument("--progress", dest="progress", action="store_true", default=None,
                    help="show progress on stderr even when it is not a terminal (one line per stage)")
@@ -203,6 +220,7 @@ def _load(args):
 
     mass = {k: getattr(args, k) for k in ("KG", "GM", "LCG", "kxx", "kyy", "kzz", "rho") if getattr(args, k) is not None}
     _offsets_only(args, ("x_positive", "x_origin", "draft", "length"))
+    _mesh_only(args)
     if args.example is not None:
         hull = _example(args.example)
         if mass:
@@ -219,9 +237,13 @@ def _load(args):
     else:
         _must_exist(args.hull, "--hull")
         x_positive, x_origin = args.x_positive or "forward", args.x_origin or "midship"
-        with _as_options(args, {"L": ("--length", "length"), "draft": ("--draft", "draft")}):
+        mesh = {k: getattr(args, k) for k in MESH_OPTIONS if getattr(args, k, None) is not None}
+        with _as_options(args, {"L": ("--length", "length"), "draft": ("--draft", "draft"),
+                                "draught": ("--draft", "draft"), "x_positive": ("--x-positive", "x_positive"),
+                                "x_origin": ("--x-origin", "x_origin"), **{k: (f"--{k.replace('_', '-')}", k)
+                                                                           for k in MESH_OPTIONS}}):
             hull = engine.load_hull(args.hull, draft=args.draft, L=args.length, x_positive=x_positive,
-                                    x_origin=x_origin, **mass)
+                                    x_origin=x_origin, **mass, **mesh)
         cond = opts = None
         source = f"offsets {args.hull}" + (f" (x positive {x_positive})" if x_positive != "forward" else "")
     if args.sections is not None:
@@ -268,6 +290,50 @@ def _offsets_only(args, dests) -> None:
         if value is not None:
             prob.add("--" + dest.replace("_", "-"), value,
                      f"only with an offsets table (--hull FILE.csv or .xlsx); {source} keeps its own geometry")
+    prob.raise_if_any()
+
+
+def _mesh_only(args) -> None:
+    """Refuse the mesh options unless --hull names a mesh (.stl, .obj): elsewhere they would be ignored."""
+    from seasheet.engine.errors import Problems
+
+    hull = getattr(args, "hull", None)
+    if hull is not None and str(hull).lower().endswith((".stl", ".obj")):
+        return
+    prob = Problems()
+    for dest in MESH_OPTIONS:
+        value = getattr(args, dest, None)
+        if value is not None:
+            prob.add("--" + dest.replace("_", "-"), value, "only with a mesh (--hull FILE.stl or .obj)")
+    prob.raise_if_any()
+
+
+def _check_interop(args, cond) -> None:
+    """--wamit and --orcaflex need the strip theory at zero speed: refused before anything is computed."""
+    from seasheet import engine
+    from seasheet.engine.report import check_target
+
+    prob = engine.errors.Problems()
+    for opt in ("wamit", "orcaflex"):
+        if getattr(args, opt, None) is None:
+            continue
+        if args.method == "formulas":
+            prob.add(f"--{opt}", getattr(args, opt), "with --method strip or both (the export is of strip results)")
+        if 0.0 not in [float(f) for f in cond.froude]:
+            prob.add(f"--{opt}", getattr(args, opt), f"with Froude number 0 among --froude (it is a zero-speed "
+                     f"export; the run has {list(cond.froude)})")
+    if args.wamit is not None:
+        for suffix in ("1", "3", "4", "conventions.txt"):
+            try:
+                check_target(f"{args.wamit}.{suffix}", "--wamit")
+            except engine.InputError as exc:
+                prob.items.extend(exc.problems)
+                break
+    if args.orcaflex is not None:
+        try:
+            check_target(args.orcaflex, "--orcaflex")
+        except engine.InputError as exc:
+            prob.items.extend(exc.problems)
     prob.raise_if_any()
 
 
@@ -390,6 +456,7 @@ def _run(args, argv) -> int:
     hull, pcond, popts, source = _load(args)
     _warn_reversed(args, hull)
     cond = _conditions(args, pcond)
+    _check_interop(args, cond)
     opts = _options(args, popts)
     notes = []
     formula = strip = None
@@ -443,7 +510,11 @@ def _run(args, argv) -> int:
             _write_stdout(text(content))
         elif path:
             written.append(write(path, content))
-    if not (args.xlsx or args.json or args.csv):
+    if args.wamit:
+        written += engine.write_wamit(strip, args.wamit, name=hull.name)
+    if args.orcaflex:
+        written.append(engine.write_orcaflex(strip, args.orcaflex, name=hull.name))
+    if not (args.xlsx or args.json or args.csv or args.wamit or args.orcaflex):
         _print_table(content)
     for path in written:
         _say(args, f"wrote {path}")

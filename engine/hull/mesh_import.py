@@ -29,8 +29,8 @@ A_W x_F = −∫_S x n_z dS, I_T = −∫_S y² n_z dS, I_L(O) = −∫_S x² n_
 integrands are at most quadratic, and the mean of a quadratic over a triangle is the mean of its
 values at the edge midpoints, so the sums are exact for the faceted mesh.
 
-Unit heuristic: a ship or a model is between ``LENGTH_RANGE_M`` = 0.1 m and 1500 m long. A mesh
-length outside that range in the stated units is refused, naming the units in which it would be in
+Unit heuristic: a ship or a model is between ``LENGTH_RANGE_M`` = 0.1 m and 1500 m long. A mesh whose
+longest extent is outside that range in the stated units is refused, naming the units in which it would be in
 range (a 175 m ship in millimetres reads 175 000 "m", 1000× too big). Axis heuristics: the length
 (along ``forward_axis``) must be the mesh's longest extent; the submerged volume's centroid must lie on
 the centre plane within 1 % of the breadth (a hull is port-starboard symmetric: when ``up_axis`` names
@@ -396,15 +396,15 @@ def mesh_hydrostatics(V: np.ndarray, F: np.ndarray, z_water: float) -> dict:
 def check_units_and_axes(V, F, *, z_water, forward_axis, up_axis, mesh_units, closed, hs) -> None:
     """The unit and axis heuristics of the module notes; raise engine.InputError naming the option."""
     ext = np.ptp(V, axis=0)
-    L = float(ext[0])
+    L, size = float(ext[0]), float(ext.max())  # the size: the longest extent, whichever axis is forward
     lo, hi = LENGTH_RANGE_M
     p = Problems()
-    if not lo <= L <= hi:
-        fits = [f"{u!r} ({L / UNITS[mesh_units] * f:.4g} m)" for u, f in UNITS.items()
-                if lo <= L / UNITS[mesh_units] * f <= hi]
+    if not lo <= size <= hi:
+        fits = [f"{u!r} ({size / UNITS[mesh_units] * f:.4g} m)" for u, f in UNITS.items()
+                if lo <= size / UNITS[mesh_units] * f <= hi]
         hint = f"; it is in range read in {' or '.join(fits)}" if fits else ""
-        p.add("mesh_units", mesh_units, f"the units of the mesh's coordinates: its length along {forward_axis} is "
-              f"{L:.6g} m in {mesh_units!r}, outside the {lo:g}-{hi:g} m of a ship or a model{hint}")
+        p.add("mesh_units", mesh_units, f"the units of the mesh's coordinates: its longest extent is {size:.6g} m "
+              f"in {mesh_units!r}, outside the {lo:g}-{hi:g} m of a ship or a model{hint}")
     p.raise_if_any()
     names = {0: forward_axis, 1: "the transverse axis", 2: up_axis}
     longest = int(np.argmax(ext))

@@ -117,6 +117,16 @@ def load_hull(path, **kw):
     return engine.load_hull(str(path), **kw)
 
 
+def write_wamit(result, prefix, **kw):
+    """engine.write_wamit: WAMIT-style .1/.3/.4 and the conventions sidecar (docs/interop.md)."""
+    return engine.write_wamit(result, str(prefix), **kw)
+
+
+def write_orcaflex(result, path, **kw):
+    """engine.write_orcaflex: an OrcaFlex displacement RAO table (docs/interop.md)."""
+    return engine.write_orcaflex(result, str(path), **kw)
+
+
 def hull_from_offsets(**kw):
     """engine.Hull.from_offsets: a hull from offsets in memory (``sections`` or ``grid``), as load_hull reads them."""
     return engine.Hull.from_offsets(**kw)

@@ -3,7 +3,8 @@
 The window is assembled from its pieces, one module each: :mod:`gui.input_panel` (tables, offsets, the
 input record), :mod:`gui.results_area` (plots, comparison, live formulas), :mod:`gui.strip_run` (the
 strip run and its status), :mod:`gui.sections_job` (the Sections tab's job) and
-:mod:`gui.project_actions` (open, save, recent, import, export). This module builds the actions and
+:mod:`gui.project_actions` (open, save, recent, import, export), :mod:`gui.interop_actions` (meshes in,
+WAMIT and OrcaFlex out). This module builds the actions and
 menus, keeps the settings and closes cleanly. The engine is reached only through :mod:`gui.bridge`.
 Dialogs are injectable (``confirm``, ``ask_path``) so tests never block on a modal window; settings go
 to the QSettings object given.
@@ -20,6 +21,7 @@ from PySide6.QtWidgets import QMainWindow, QSplitter, QToolBar
 
 from . import bridge
 from .input_panel import InputPanel
+from .interop_actions import InteropActions
 from .project_actions import ProjectActions, default_ask_path, default_confirm
 from .results_area import ResultsArea
 from .sections_job import SectionsJob
@@ -27,7 +29,7 @@ from .strip_run import StripRun
 from .widgets import ConventionsDialog
 
 
-class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions, QMainWindow):
+class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions, InteropActions, QMainWindow):
     """The window. ``settings``: a QSettings (tests pass one in a temporary folder)."""
 
     formulas_updated = Signal(float)  # milliseconds from the edit to the redrawn curves
@@ -115,12 +117,17 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
         act("save", "Save", self.save, QKeySequence.Save)
         act("save_as", "Save as…", self.save_as_dialog, QKeySequence.SaveAs)
         act("import", "Import offsets…", self.import_offsets_dialog)
+        act("import_mesh", "Import mesh (STL/OBJ) or PDStrip geometry…", self.import_mesh_dialog)
         act("run", "▶ Run strip", self.run_strip, "F5", "run strip theory for all conditions (F5)")
         act("cancel", "■ Cancel", self.cancel_strip, "Shift+F5", "stop the strip run at its next step")
         act("xlsx", "Export Excel…", lambda: self.export_dialog("xlsx"))
         act("json", "Export JSON…", lambda: self.export_dialog("json"))
         act("csv", "Export CSV…", lambda: self.export_dialog("csv"))
         act("plots", "Export plots of this tab…", self.export_plots_dialog)
+        act("wamit", "Export WAMIT .1/.3/.4…", lambda: self.export_interop_dialog("wamit"),
+            tip="zero-speed strip results in WAMIT's numeric formats (docs/interop.md)")
+        act("orcaflex", "Export OrcaFlex RAOs…", lambda: self.export_interop_dialog("orcaflex"),
+            tip="zero-speed RAOs as an OrcaFlex vessel-type table (docs/interop.md)")
         act("about", "Conventions and normalisations…", self.show_conventions, "F1")
         act("quit", "Quit", self.close, QKeySequence.Quit)
         self.actions["cancel"].setEnabled(False)
@@ -138,7 +145,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
             fm.addAction(self.actions[k])
         self.recent_menu = fm.addMenu("Recent files")
         fm.addSeparator()
-        for k in ("import", "xlsx", "json", "csv", "plots"):
+        for k in ("import", "import_mesh", "xlsx", "json", "csv", "plots", "wamit", "orcaflex"):
             fm.addAction(self.actions[k])
         fm.addSeparator()
         fm.addAction(self.actions["quit"])

@@ -234,3 +234,11 @@ def test_load_hull_reads_meshes_as_import_mesh_does(tmp_path):
     with pytest.raises(engine.InputError) as exc:
         engine.load_hull(path, draft=0.125, x_positive="aft")
     assert _problem(exc)[0][0] == "x_positive"
+
+
+def test_an_inside_out_mesh_is_turned_round(tmp_path):
+    V, F = wigley_mesh(n_x=41, n_z=11)
+    ref = mi.import_mesh(mi.write_stl(tmp_path / "w.stl", V, F), draught=0.125).hull.hydrostatics()
+    got = mi.import_mesh(mi.write_stl(tmp_path / "in.stl", V, F[:, ::-1]), draught=0.125)
+    assert got.hull.hydrostatics().volume == pytest.approx(ref.volume, rel=1e-12)
+    assert any("inside out" in n for n in got.hull.notes)

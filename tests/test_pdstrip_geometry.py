@@ -65,3 +65,15 @@ def test_malformed_files_name_the_fault(tmp_path, text, words):
     with pytest.raises(engine.InputError) as exc:
         engine.load_hull(path)
     assert any(words in f"{p.field} {p.allowed}" for p in exc.value.problems), exc.value
+
+
+def test_a_flat_bottom_full_section_finds_its_keel_on_the_centre_plane(tmp_path):
+    # a 10 m × 2 m box, 1 m draught, each section given round from the port waterline (sym = f): the
+    # lowest points are the bilge corners, the keel is where the bottom crosses y = 0 (inserted)
+    rows = ["2 f 1.0"]
+    for x in (-5.0, 5.0):
+        rows += [f"{x} 4 0", "-1 -1 1 1", "1 0 0 1"]
+    path = tmp_path / "box.out"
+    path.write_text("\n".join(rows) + "\n")
+    hs = engine.load_pdstrip_hull(path, GM=0.5).hydrostatics()
+    assert (hs.volume, hs.waterplane_area, hs.kb) == pytest.approx((20.0, 20.0, 0.5), rel=1e-9)

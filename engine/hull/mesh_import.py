@@ -51,6 +51,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError, Problems
+from .validate import finite_number
 
 MAX_MESH_BYTES = 512 * 2**20
 """Size of a mesh file, bytes (512 MiB)."""
@@ -130,7 +131,10 @@ def _read_stl(data: bytes, p: Path) -> np.ndarray:
         raise _bad(p, f"an STL file: binary with 84 + 50 bytes per triangle, or ASCII starting 'solid' ({why})")
     text = data.decode("ascii", errors="replace")
     if "facet" not in text:
-        raise _bad(p, "an ASCII STL with 'facet ... vertex x y z ... endfacet' blocks (none found)")
+        n = struct.unpack_from("<I", data, 80)[0] if len(data) >= 84 else None
+        why = (f"; read as binary, its header counts {n:,} triangles, which need {84 + 50 * n:,} bytes, but the "
+               f"file has {len(data):,}: truncated or corrupt") if n is not None else ""
+        raise _bad(p, f"an ASCII STL with 'facet ... vertex x y z ... endfacet' blocks (none found){why}")
     nums = re.findall(r"^\s*vertex\s+(\S+)\s+(\S+)\s+(\S+)\s*$", text, re.M | re.I)
     n_facets = len(re.findall(r"^\s*facet\b", text, re.M | re.I))
     if len(nums) != 3 * n_facets:
@@ -291,10 +295,10 @@ def _edges(faces: np.ndarray):
     return e, uniq, inv.reshape(-1), counts
 
 
-def check_topology(V: np.ndarray, F: np.ndarray, z_water: float, source: str = "") -> list[str]:
+def check_topology(V: np.ndarray, F: np.ndarray, z_water: float, source: str = "") -> tuple[list[str], bool]:
     """Refuse a mesh that is open below the waterline, non-manifold or inconsistently oriented.
 
-    Returns notes (an open top above the waterline is accepted and noted).
+    Returns (notes, closed): an open top above the waterline is accepted and noted.
     """
     e, uniq, inv, counts = _edges(F)
     field = f"mesh {source}".strip()
@@ -318,6 +322,7 @@ def check_topology(V: np.ndarray, F: np.ndarray, z_water: float, source: str = "
                                     "if the mesh is upside down, give up_axis")
         notes.append(f"the mesh is open above the waterline ({open_.size} boundary edges); the waterplane "
                      "closes it")
+    closed = not open_.size
     # orientation: the two uses of an interior edge run in opposite directions
     forward = e[:, 0] < e[:, 1]
     s = np.zeros(len(uniq), int)
@@ -328,7 +333,7 @@ def check_topology(V: np.ndarray, F: np.ndarray, z_water: float, source: str = "
         raise InputError.single(field, f"{bad.size} edges with both triangles wound the same way",
                                 f"consistently oriented triangles (outward normals); first at the edge from "
                                 f"{_pt(a)} to {_pt(b)} m, ship axes")
-    return notes
+    return notes, closed
 
 
 def _pt(a) -> str:
@@ -648,12 +653,15 @@ def import_mesh(path, *, draught=None, waterline_z=None, stations=None, forward_
     if draught is not None and waterline_z is not None:
         p.add("draught, waterline_z", (draught, waterline_z), "one of the two")
     elif draught is not None:
-        if not (isinstance(draught, (int, float)) and math.isfinite(draught) and 0 < draught):
+        if not (finite_number(draught) and 0 < draught):
             p.add("draught", draught, "a draught > 0 m above the mesh's lowest point")
         else:
             z_w = z_lo + float(draught)
     elif waterline_z is not None:
-        z_w = float(waterline_z) * UNITS.get(mesh_units, 1.0)
+        if not finite_number(waterline_z):
+            p.add("waterline_z", waterline_z, "the waterline's height in the mesh's up coordinate, in its units")
+        else:
+            z_w = float(waterline_z) * UNITS.get(mesh_units, 1.0)
     elif z_lo < 0 <= z_hi + 1e-9 * (z_hi - z_lo):
         z_w = 0.0
         notes.append("no draught given: the waterline is the mesh's z = 0 (a hydrodynamic mesh's convention), "
@@ -662,7 +670,7 @@ def import_mesh(path, *, draught=None, waterline_z=None, stations=None, forward_
         p.add("draught", None, f"a draught in m (the mesh spans {z_lo:.6g} to {z_hi:.6g} m in its up axis and "
               "does not cross z = 0)")
     n_st = DEFAULT_STATIONS if stations is None else stations
-    if not (isinstance(n_st, int) and not isinstance(n_st, bool) and 5 <= n_st <= 2000):
+    if not (finite_number(n_st) and float(n_st).is_integer() and 5 <= n_st <= 2000):
         p.add("stations", stations, "a whole number of stations from 5 to 2000")
     p.raise_if_any()
     if not z_lo < z_w <= z_hi + 1e-9 * (z_hi - z_lo):
@@ -673,21 +681,26 @@ def import_mesh(path, *, draught=None, waterline_z=None, stations=None, forward_
     if abs(yc) > 1e-6 * float(np.ptp(V[:, 0])):
         notes.append(f"the mesh's centre plane is at y = {yc:.6g} m (middle of its breadth), taken as y = 0")
         V = V - np.array([0.0, yc, 0.0])
-    notes += check_topology(V, mesh.faces, z_w, mesh.source)
-    closed = not any("open above" in n for n in notes)
-    hs = mesh_hydrostatics(V, mesh.faces, z_w)
+    topo_notes, closed = check_topology(V, mesh.faces, z_w, mesh.source)
+    notes += topo_notes
+    faces = mesh.faces
+    hs = mesh_hydrostatics(V, faces, z_w)
+    if hs["volume"] < 0:  # consistently wound, but inside out: every normal inward
+        faces = faces[:, ::-1]
+        hs = mesh_hydrostatics(V, faces, z_w)
+        notes.append("the mesh's triangles were wound inside out (normals inward); they are reversed")
     if not hs["volume"] > 0:
         raise InputError.single(f"mesh {mesh.source}", f"submerged volume {hs['volume']:.4g} m³",
                                 "a positive volume below the waterline: outward normals (a mesh wound "
                                 "inside out has them inward) and a draught above the keel")
     if check:
-        check_units_and_axes(V, mesh.faces, z_water=z_w, forward_axis=forward_axis, up_axis=up_axis,
+        check_units_and_axes(V, faces, z_water=z_w, forward_axis=forward_axis, up_axis=up_axis,
                              mesh_units=mesh_units, closed=closed, hs=hs)
     x0, x1 = hs["x_min"], hs["x_max"]
     inset = 1e-4 * (x1 - x0)
     xs = np.linspace(x0 + inset, x1 - inset, n_st)
     secs = []
-    for x, y, z, note in slice_sections(V, mesh.faces, xs, z_w, z_lo):
+    for x, y, z, note in slice_sections(V, faces, xs, z_w, z_lo):
         if note:
             notes.append(note)
         if y is not None:

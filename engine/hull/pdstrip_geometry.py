@@ -95,7 +95,17 @@ def _half(y, z, sym, label, p: Problems, notes: list):
     """The starboard half (y ≥ 0), keel first, of a section in the file's axes."""
     if sym:
         return np.abs(y), z
-    k = int(np.argmin(z))
+    # the keel: the lowest point where the contour meets the centre plane (a point on it, or a crossing)
+    on = [(float(z[i]), i, None) for i in range(y.size) if y[i] == 0.0]
+    on += [(float(z[i] + (z[i + 1] - z[i]) * y[i] / (y[i] - y[i + 1])), i, True)
+           for i in range(y.size - 1) if y[i] * y[i + 1] < 0]
+    if on:
+        zk, k, between = min(on)
+        if between:  # insert the crossing as a point of its own
+            y, z = np.insert(y, k + 1, 0.0), np.insert(z, k + 1, zk)
+            k += 1
+    else:
+        k = int(np.argmin(np.abs(y)))
     a = (np.abs(y[k::-1]), z[k::-1])  # keel back to the first waterline point
     b = (np.abs(y[k:]), z[k:])  # keel on to the last
     if not (np.all(y[:k + 1] <= 1e-9) or np.all(y[:k + 1] >= -1e-9)):

@@ -242,3 +242,24 @@ def test_an_inside_out_mesh_is_turned_round(tmp_path):
     got = mi.import_mesh(mi.write_stl(tmp_path / "in.stl", V, F[:, ::-1]), draught=0.125)
     assert got.hull.hydrostatics().volume == pytest.approx(ref.volume, rel=1e-12)
     assert any("inside out" in n for n in got.hull.notes)
+
+
+def test_a_mesh_hull_saves_and_loads_as_offsets(tmp_path):
+    V, F = wigley_mesh(n_x=61, n_z=16)
+    hull = engine.load_hull(mi.write_stl(tmp_path / "w.stl", V, F), draft=0.125, KG=0.1, stations=25)
+    back = engine.load_project(engine.save_project(hull, tmp_path / "w.json")).hull
+    assert back.shape.kind == "offsets"
+    a, b = hull.hydrostatics(), back.hydrostatics()
+    assert (b.volume, b.bm, b.bml, b.lcb, b.GM) == pytest.approx((a.volume, a.bm, a.bml, a.lcb, a.GM), rel=1e-9, abs=1e-12)
+
+
+def test_a_half_hull_mesh_is_mirrored(tmp_path):
+    # the port half of the wetted Wigley surface (faces with y ≥ 0: no lid, no caps): open along the centre
+    # plane and at the waterline, as a panel code stores a symmetric body
+    V, F = wigley_mesh()
+    port = np.all(V[F][:, :, 1] >= 0.0, axis=1) & ~np.all(np.isclose(V[F][:, :, 2], 0.0), axis=1)
+    ref = mi.import_mesh(mi.write_stl(tmp_path / "w.stl", V, F), draught=0.125)
+    got = mi.import_mesh(mi.write_obj(tmp_path / "half.obj", V, F[port]), draught=0.125)
+    assert any("half-hull mesh" in n for n in got.hull.notes)
+    assert got.mesh_hydrostatics["volume"] == pytest.approx(ref.mesh_hydrostatics["volume"], rel=1e-6)
+    assert got.hull.hydrostatics().bm == pytest.approx(ref.hull.hydrostatics().bm, rel=1e-6)

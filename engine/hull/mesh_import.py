@@ -9,7 +9,8 @@ The steps, one function each:
    ``mesh_units`` to metres.
 3. :func:`check_topology`: every edge of a closed 2-manifold belongs to exactly two faces with opposite
    directions. An edge of one face is open; of three or more, non-manifold. A mesh open only above the
-   waterline (a wetted-surface mesh) is accepted: the waterplane closes it.
+   waterline (a wetted-surface mesh) is accepted: the waterplane closes it. A half hull open along the
+   centre plane (a panel code's symmetric body) is mirrored first (:func:`mirror_half`).
 4. :func:`check_units_and_axes`: the heuristics of the module notes, refusing a mesh that is likely in
    the wrong units or axes (``check=False`` skips them).
 5. :func:`mesh_hydrostatics`: the submerged volume, its centroid and the waterplane figures from the
@@ -334,6 +335,30 @@ def check_topology(V: np.ndarray, F: np.ndarray, z_water: float, source: str = "
                                 f"consistently oriented triangles (outward normals); first at the edge from "
                                 f"{_pt(a)} to {_pt(b)} m, ship axes")
     return notes, closed
+
+
+def mirror_half(V: np.ndarray, F: np.ndarray, z_water: float):
+    """A half-hull mesh (one side of y = 0, open along the centre plane, as panel codes store a symmetric
+    body) with its mirror image added: ``(V, F, note)``; the mesh unchanged and None otherwise."""
+    e, uniq, inv, counts = _edges(F)
+    open_ = uniq[counts == 1]
+    if not open_.size:
+        return V, F, None
+    size = float(np.ptp(V, axis=0).max()) or 1.0
+    tol = 1e-6 * size
+    ends = V[open_]  # (k, 2, 3)
+    below = ends[:, :, 2].min(axis=1) < z_water - tol
+    on_plane = np.all(np.abs(ends[:, :, 1]) <= tol, axis=1)
+    one_side = bool(np.all(V[:, 1] >= -tol) or np.all(V[:, 1] <= tol))
+    if not (one_side and below.any() and np.all(on_plane[below])):
+        return V, F, None
+    W = V.copy()
+    W[np.abs(W[:, 1]) <= tol, 1] = 0.0  # the centre-plane vertices exactly on it: the halves share them
+    M = W * np.array([1.0, -1.0, 1.0])
+    tri = np.concatenate([W[F], M[F[:, ::-1]]])  # the mirror image reversed: its normals stay outward
+    v, f = _merge(tri)
+    return v, f, (f"a half-hull mesh (open along the centre plane y = 0 below the waterline): mirrored to the whole "
+                  f"hull ({len(F)} → {len(f)} triangles)")
 
 
 def _pt(a) -> str:
@@ -676,14 +701,17 @@ def import_mesh(path, *, draught=None, waterline_z=None, stations=None, forward_
     if not z_lo < z_w <= z_hi + 1e-9 * (z_hi - z_lo):
         raise InputError.single("draught", z_w - z_lo, f"a draught within the mesh's height {z_hi - z_lo:.6g} m "
                                 "(above its lowest point, in its up axis); check up_axis and mesh_units")
+    faces = mesh.faces
+    V, faces, half = mirror_half(V, faces, z_w)
+    if half:
+        notes.append(half)
     # the centre plane: the middle of the mesh's transverse extent
     yc = 0.5 * (float(V[:, 1].min()) + float(V[:, 1].max()))
     if abs(yc) > 1e-6 * float(np.ptp(V[:, 0])):
         notes.append(f"the mesh's centre plane is at y = {yc:.6g} m (middle of its breadth), taken as y = 0")
         V = V - np.array([0.0, yc, 0.0])
-    topo_notes, closed = check_topology(V, mesh.faces, z_w, mesh.source)
+    topo_notes, closed = check_topology(V, faces, z_w, mesh.source)
     notes += topo_notes
-    faces = mesh.faces
     hs = mesh_hydrostatics(V, faces, z_w)
     if hs["volume"] < 0:  # consistently wound, but inside out: every normal inward
         faces = faces[:, ::-1]

@@ -37,6 +37,9 @@ _EXPORTS = {
     "load_project": ".hull",
     "Project": ".hull",
     "hull_from_particulars": ".hull",
+    "load_mesh": ".hull.mesh_import",  # STL/OBJ hulls (docs/interop.md)
+    "import_mesh": ".hull.mesh_import",
+    "load_pdstrip_hull": ".hull.pdstrip_geometry",
     # one section (2D)
     "Section": ".bem2d",
     "SectionResult": ".bem2d",
@@ -64,6 +67,8 @@ _EXPORTS = {
     "write_excel": ".report",
     "write_json": ".report",
     "write_csv": ".report",
+    "write_wamit": ".export",  # WAMIT .1/.3/.4 and OrcaFlex RAOs (docs/interop.md)
+    "write_orcaflex": ".export",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

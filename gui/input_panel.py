@@ -76,6 +76,7 @@ class InputPanel:
             v.setColumnWidth(2, 110)
             self.input_tabs.addTab(v, name)
         left.addWidget(self.input_tabs)
+        self._fit_input_tabs()
         self.problem_label = QLabel("")
         self.problem_label.setWordWrap(True)
         self.problem_label.setStyleSheet("color: #b00000;")
@@ -108,9 +109,21 @@ class InputPanel:
         left.addWidget(off_box)
         self.body_plan = BodyPlan()
         left.addWidget(self.body_plan)
-        left.setSizes([200, 36, 300, 264])  # particulars need ~7 rows; the offsets more
+        left.setCollapsible(0, False)  # the tables keep every row in view; the offsets and body plan give way
+        left.setSizes([self.input_tabs.minimumHeight(), 36, 300, 264])
 
         return left
+
+    def _fit_input_tabs(self):
+        """The input tabs tall enough for every row of their tallest table (the Mass tab's 8 rows:
+        a fixed 200 px hid half of kzz's row), so no input row needs scrolling."""
+        need = 0
+        for v in (self.v_part, self.v_mass, self.v_cond, self.v_opt):
+            rows = sum(v.rowHeight(r) if v.rowHeight(r) else v.verticalHeader().defaultSectionSize()
+                       for r in range(v.model().rowCount()))
+            need = max(need, rows + v.horizontalHeader().sizeHint().height() + 2 * v.frameWidth())
+        bar = self.input_tabs.tabBar().sizeHint().height()
+        self.input_tabs.setMinimumHeight(need + bar + 8)  # 8: the tab pane's frame and margins
 
     def _offsets_from_hull(self, n_panels: int = 10):
         if self.hull is None:

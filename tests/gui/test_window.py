@@ -478,3 +478,27 @@ def test_window_fits_1280_by_720(make_window, qtbot):
     assert bar.bottom() < w.height() and bar.right() < w.width()
     table = w.compare.mapTo(w, w.compare.rect().bottomRight())
     assert table.x() <= w.width() and table.y() <= w.height()
+
+
+@pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()
+@pytest.mark.parametrize("size", [None, (1280, 720), (1500, 920)])
+def test_every_input_row_is_in_view(make_window, qtbot, size):
+    # issue 12 item 7: the Mass tab's kzz row was half hidden under the table's bottom edge (the tables got a
+    # fixed 200 px); at the window's first size (None: the size it picks for the screen), at 1280 × 720 and at
+    # 1500 × 920, the last row of every input table lies inside its viewport, with no scroll bar needed
+    w = make_window()
+    w.show()
+    if size is not None:
+        w.resize(*size)
+        qtbot.waitUntil(lambda: (w.width(), w.height()) == size, timeout=5000)
+    qtbot.wait(100)  # the splitter and the tabs follow the size through the event loop
+    for k, v in enumerate((w.v_part, w.v_mass, w.v_cond, w.v_opt)):
+        w.input_tabs.setCurrentIndex(k)
+        qtbot.wait(20)
+        m = v.model()
+        port = v.viewport().rect()
+        for row in range(m.rowCount()):
+            for col in range(m.columnCount()):
+                r = v.visualRect(m.index(row, col))
+                assert port.contains(r), (m.names()[row], col, r, port)
+        assert not v.verticalScrollBar().isVisible() and not v.horizontalScrollBar().isVisible()

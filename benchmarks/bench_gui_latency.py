@@ -13,6 +13,12 @@
    from 0.3 to 3.0, split into 3 parts (the window's default for 28 wavelengths) (curves fill in) and in 1 part; a 5 ms QTimer on the GUI thread
    measures the longest gap between its ticks (the event loop's longest block). Target 100 ms.
    The first run of a process also loads numba's cached kernels; it is reported separately.
+3. The S-175 import (issue 12 item 8): File → Import offsets with resources/s175_offsets.csv (its header
+   says x is positive aft), each time from the modified Wigley example; a 5 ms QTimer on the GUI thread
+   (``gui.widgets.BlockMeter``) runs from the click until 0.5 s after the hull is on screen, so the
+   paints and timers the import leaves behind are counted. Then strip runs of the S-175 at the window's
+   default conditions (2 speeds × 2 headings × 28 λ/L), with the window's own meter. Target 100 ms.
+   ``--cases import`` runs this case only.
 Results are printed as a markdown table (medians and maxima) for benchmarks/gui.md.
 """
 
@@ -33,7 +39,10 @@ def main(argv=None):
     ap = argparse.ArgumentParser()
     ap.add_argument("--reps", type=int, default=15)
     ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--imports", type=int, default=5, help="S-175 imports (case 3)")
+    ap.add_argument("--cases", default="edit,strip,import", help="comma-separated: edit, strip, import")
     args = ap.parse_args(argv)
+    cases = set(args.cases.split(","))
 
     from PySide6.QtCore import QEventLoop, QSettings, QTimer
     from PySide6.QtWidgets import QApplication
@@ -61,7 +70,7 @@ def main(argv=None):
 
     # 1. formula latency
     lat, painted, full = [], [], []
-    for k in range(args.reps):
+    for k in range(args.reps if "edit" in cases else 0):
         t = time.perf_counter()
         cell(w.m_part, "B", "0.31" if k % 2 == 0 else "0.3")
         wait(w.formulas_updated, 10000)
@@ -88,11 +97,13 @@ def main(argv=None):
 
     w.redraw = timed_redraw
     for parts in (3, 1):
-        for r in range(args.runs):
+        for r in range(args.runs if "strip" in cases else 0):
             w.parts = parts
             w.run_strip()
             wait(w.run_controller().stopped)
             runs.append((parts, r, w.last_run_block_ms, w.last_run_seconds, w._meter.ticks))
+    w.redraw = real_redraw
+    imports = bench_import(app, w, wait, args.imports, args.runs) if "import" in cases else None
     w.dirty = False
     w.close()
 
@@ -101,9 +112,26 @@ def main(argv=None):
     print(f"window open (example, formulas drawn): {1000 * t_open:.0f} ms\n")
     print("| measure | median | max | n | target |")
     print("|---|---|---|---|---|")
-    print(f"| edit → formula curves updated (setData, ms) | {statistics.median(lat):.1f} | {max(lat):.1f} | {len(lat)} | 50 |")
-    print(f"| edit → window repainted through the event loop (ms) | {statistics.median(painted):.1f} | {max(painted):.1f} | {len(painted)} | 50 |")
-    print(f"| forced QWidget.repaint() of the whole window right after (nothing changed, caches warm; ms) | {statistics.median(full):.1f} | {max(full):.1f} | {len(full)} | - |")
+    row = "| {} | {:.1f} | {:.1f} | {} | {} |"
+    if lat:
+        print(row.format("edit → formula curves updated (setData, ms)", statistics.median(lat), max(lat), len(lat), 50))
+        print(row.format("edit → window repainted through the event loop (ms)", statistics.median(painted), max(painted),
+                         len(painted), 50))
+        print(row.format("forced QWidget.repaint() of the whole window right after (nothing changed, caches warm; ms)",
+                         statistics.median(full), max(full), len(full), "-"))
+    if imports:
+        blocks, secs, run_blocks = imports
+        print(row.format("S-175 import: longest GUI block, click to 0.5 s after it is shown, first (ms)", blocks[0],
+                         blocks[0], 1, 100))
+        if len(blocks) > 1:
+            print(row.format("S-175 import: longest GUI block, later imports (ms)", statistics.median(blocks[1:]),
+                             max(blocks[1:]), len(blocks) - 1, 100))
+        print(row.format("S-175 import: click to hull on screen (ms)", statistics.median(secs), max(secs), len(secs), "-"))
+        if run_blocks:
+            print(row.format("S-175 strip run after the import: longest GUI block, 3 parts (ms)",
+                             statistics.median(run_blocks), max(run_blocks), len(run_blocks), 100))
+    if not runs:
+        return 0
     for parts in (3, 1):
         sel = [x for x in runs if x[0] == parts]
         later = [x for x in sel if x is not runs[0]]
@@ -115,6 +143,43 @@ def main(argv=None):
     print(f"| longest GUI block, first run of the process (ms) | {runs[0][2]:.0f} | | 1 | 100 |")
     print(f"| one redraw of the visible tab during a run (ms) | {statistics.median(draws):.1f} | {max(draws):.1f} | {len(draws)} | - |")
     return 0
+
+
+def bench_import(app, w, wait, n_imports, n_runs):
+    """Case 3: ``([longest block per import, ms], [click → hull shown, ms], [longest block per S-175 strip run, ms])``."""
+    import importlib.resources
+
+    from PySide6.QtCore import QEventLoop, QTimer
+
+    from seasheet.gui.widgets import BlockMeter
+
+    def settle(ms):
+        loop = QEventLoop()
+        QTimer.singleShot(ms, loop.quit)
+        loop.exec()
+
+    path = str(importlib.resources.files("seasheet.resources") / "s175_offsets.csv")
+    w.ask_path = lambda *a: path
+    meter = BlockMeter(5)
+    blocks, secs = [], []
+    for _ in range(n_imports):
+        w.load_example("modified-wigley")
+        settle(300)
+        meter.start()
+        t0 = time.perf_counter()
+        QTimer.singleShot(0, w.import_offsets_dialog)  # as the menu item does
+        while w.hull_source.get("path") != path and time.perf_counter() - t0 < 60:
+            settle(1)
+        secs.append(1000 * (time.perf_counter() - t0))
+        settle(500)
+        blocks.append(meter.stop())
+    run_blocks = []
+    for _ in range(n_runs):
+        w.parts = 3
+        w.run_strip()
+        wait(w.run_controller().stopped)
+        run_blocks.append(w.last_run_block_ms)
+    return blocks, secs, run_blocks
 
 
 if __name__ == "__main__":

@@ -2,11 +2,11 @@
 
 The window is assembled from its pieces, one module each: :mod:`gui.input_panel` (tables, offsets, the
 input record), :mod:`gui.results_area` (plots, comparison, live formulas), :mod:`gui.strip_run` (the
-strip run and its status), :mod:`gui.sections_job` (the Sections tab's job) and
-:mod:`gui.project_actions` (open, save, recent, import, export). This module builds the actions and
-menus, keeps the settings and closes cleanly. The engine is reached only through :mod:`gui.bridge`.
-Dialogs are injectable (``confirm``, ``ask_path``) so tests never block on a modal window; settings go
-to the QSettings object given.
+strip run and its status), :mod:`gui.sections_job` (the Sections tab's job), :mod:`gui.import_job`
+(import offsets, the file read in a worker) and :mod:`gui.project_actions` (open, save, recent,
+export). This module builds the actions and menus, keeps the settings and closes cleanly. The engine
+is reached only through :mod:`gui.bridge`. Dialogs are injectable (``confirm``, ``ask_path``) so tests
+never block on a modal window; settings go to the QSettings object given.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QMainWindow, QSplitter, QToolBar
 
 from . import bridge
+from .import_job import ImportJob
 from .input_panel import InputPanel
 from .project_actions import ProjectActions, default_ask_path, default_confirm
 from .results_area import ResultsArea
@@ -27,7 +28,7 @@ from .strip_run import StripRun
 from .widgets import ConventionsDialog
 
 
-class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions, QMainWindow):
+class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, ProjectActions, QMainWindow):
     """The window. ``settings``: a QSettings (tests pass one in a temporary folder)."""
 
     formulas_updated = Signal(float)  # milliseconds from the edit to the redrawn curves
@@ -69,6 +70,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
         self._offsets_timer.timeout.connect(self._offsets_to_hull)
         self._conventions = None
         self._init_sections()
+        self._init_import()
         self._build_ui()
         self._connect_sections()
         self._connect_run()
@@ -167,10 +169,11 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
         self.status.setToolTip(text)
 
     def shutdown_workers(self, timeout_ms: int = 60000) -> bool:
-        """Stop the strip run and the sections job and wait for their threads."""
+        """Stop the strip run, the sections job and an import, and wait for their threads."""
         a = self._run.shutdown(timeout_ms)
         b = self._sec_run.shutdown(timeout_ms)
-        return a and b
+        c = self._imp_run.shutdown(timeout_ms)
+        return a and b and c
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

@@ -1,4 +1,4 @@
-"""The window's project actions: examples, open/save, recent files, import offsets, export.
+"""The window's project actions: examples, open/save, recent files, export (import: gui.import_job).
 
 Nothing is lost: edits mark the title, and every action that would drop them asks first (``confirm``);
 saves are atomic (:mod:`gui.files`). Dialogs are injectable (``confirm``, ``ask_path``).
@@ -53,7 +53,7 @@ def default_ask_path(parent, kind: str, title: str, filt: str) -> str | None:
 
 
 class ProjectActions:
-    """Mixin of the window: examples, open/save (atomic), recent files, import offsets, export reports,
+    """Mixin of the window: examples, open/save (atomic), recent files, export reports,
     the dirty mark in the title and the confirm-before-discard question."""
 
     def load_example_checked(self, name: str):
@@ -109,6 +109,7 @@ class ProjectActions:
         # synchronously: the window is never empty, and the formula code (numba kernels included) is
         # loaded on this thread before any strip run can hold numba's compiler lock in the worker
         self.update_formulas()
+        self._formula_timer.stop()  # the update _on_edited scheduled is this one: the curves are drawn once
 
     def _mark_dirty(self):
         if not self.dirty:
@@ -261,52 +262,6 @@ class ProjectActions:
             a = self.recent_menu.addAction(p)
             a.triggered.connect(lambda _=False, p=p: self._may_discard() and self._open_reporting(p))
         self.recent_menu.setEnabled(bool(self.recent_files()))
-
-    def import_offsets(self, path, x_positive: str = "forward", **kw):
-        """Load an offsets file (CSV/XLSX) as the hull, keeping the conditions typed."""
-        vc, _ = self.m_cond.values()
-        hull = bridge.load_hull(path, x_positive=x_positive, **kw)
-        if x_positive == "forward" and any(n.startswith("the file's header says x is positive aft")
-                                           for n in getattr(hull, "notes", ())):
-            # the file's own header says x is positive aft (the S-175 layout): read it that way
-            x_positive = "aft"
-            hull = bridge.load_hull(path, x_positive=x_positive, **kw)
-        note = bridge.reversed_note(hull)
-        if note:  # a bulb at the stern or a transom at the bow: ask before taking it as it is
-            flipped = "aft" if x_positive == "forward" else "forward"
-            answer = self.confirm(Question(
-                f"{Path(path).name}: {note}.\n\nRead it with x positive {flipped} instead?",
-                {"reverse": f"Read x positive {flipped}", "keep": "Keep as read", "cancel": "Cancel import"}))
-            if answer == "cancel":
-                self.say(f"import of {Path(path).name} cancelled")
-                return None
-            if answer == "reverse":
-                x_positive = flipped
-                hull = bridge.load_hull(path, x_positive=x_positive, **kw)
-        conds = {k: vc[k] for k in CONDITION_FIELDS if k in vc}
-        self._set_hull(hull, {"kind": "file", "path": str(Path(path).absolute()), "x_positive": x_positive},
-                       conditions=conds, rho=hull.rho)
-        grid = files.grid_rows(path) if x_positive == "forward" and kw.get("x_origin", "midship") == "midship" else None
-        if grid is not None:  # a stations × waterlines file: the grid view shows its cells as they are
-            self._loading = True
-            try:
-                self.m_grid.set_block(grid)
-                self._show_offsets_view("grid")
-            finally:
-                self._loading = False
-            self._redraw_body_plan()
-        self._mark_dirty()
-        self.say(f"imported {Path(path).name}" + (" (stations × waterlines: shown as the file has it)" if grid else ""))
-        return hull
-
-    def import_offsets_dialog(self):
-        path = self.ask_path("open", "Import offsets", "Offsets (*.csv *.xlsx)")
-        if not path:
-            return
-        try:
-            self.import_offsets(path)
-        except (bridge.InputError, OSError) as exc:
-            self.say(f"import offsets: {exc}")
 
     def export(self, kind: str, path) -> Path:
         """Export through engine.report; formula results are recomputed at the strip run's conditions."""

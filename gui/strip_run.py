@@ -9,6 +9,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QLabel, QProgressBar, QPushButton, QSizePolicy
 
 from . import bridge
@@ -114,7 +115,8 @@ class StripRun:
         self._run_hull = hull
         self._run_t0 = time.perf_counter()
         self._meter.start()
-        self._run.start(self.strip_jobs(hull, cond, opts, max(1, n_parts)))
+        # the worker waits while this thread draws each part (gui.worker: wait_for_draw)
+        self._run.start(self.strip_jobs(hull, cond, opts, max(1, n_parts)), wait_for_draw=True)
         self.actions["run"].setEnabled(False)
         self.actions["cancel"].setEnabled(True)
         self.cancel_button.setEnabled(True)
@@ -142,6 +144,9 @@ class StripRun:
         self.strip_conditions = self._run_cond
         self.redraw()
         self.strip_updated.emit()
+        # the run goes on once the event loop has painted this part (a 0 ms timer fires after the paint
+        # events the redraw posted)
+        QTimer.singleShot(0, self._run.drawn)
 
     def _on_run_finished(self, results):
         drawn = len(results) == len(self._new_parts)  # every part already arrived (and was drawn)

@@ -8,6 +8,11 @@ A run is a list of *jobs* (zero-argument callables returning a generator that yi
 returns a result); the window splits the wavelengths into a few jobs so results appear as they come.
 Signals, in order: ``begun(n_jobs)``, then per job ``progress(fraction, text)``… ``partial(k, result)``,
 then exactly one of ``finished(results)``, ``cancelled()``, ``failed(message)``; ``done`` last.
+
+A run started with ``wait_for_draw=True`` pauses after each ``partial`` but the last until the GUI
+thread calls :meth:`RunController.drawn` (at most ``DRAW_WAIT_S``): the GUI thread draws a part while the
+worker holds neither the GIL nor the cores, instead of drawing against the next part's solver (issue 12
+item 8: a 6-plot redraw of an S-175 part blocked the event loop for 130-450 ms that way).
 """
 
 from __future__ import annotations
@@ -19,6 +24,9 @@ from PySide6.QtCore import QObject, Qt, QThread, Signal, Slot
 
 from . import bridge
 
+DRAW_WAIT_S = 2.0
+"""The longest a ``wait_for_draw`` run waits for the GUI thread to draw a part (a busy GUI delays, never stalls, a run)."""
+
 
 class StripWorker(QObject):
     begun = Signal(int)
@@ -29,11 +37,24 @@ class StripWorker(QObject):
     failed = Signal(str)
     done = Signal()
 
-    def __init__(self, jobs, min_interval_s: float = 0.03):
+    def __init__(self, jobs, min_interval_s: float = 0.03, wait_for_draw: bool = False):
         super().__init__()
         self._jobs = list(jobs)
         self._cancel = threading.Event()
         self._min_interval = min_interval_s  # progress signals are thinned so the GUI thread stays free
+        self._wait_for_draw = wait_for_draw
+        self._drawn = threading.Event()
+
+    def drawn(self):
+        """Thread-safe: the GUI thread has drawn the last part; the run goes on."""
+        self._drawn.set()
+
+    def _wait_drawn(self):
+        t0 = time.perf_counter()
+        while not self._drawn.wait(0.02):
+            if self._cancel.is_set() or time.perf_counter() - t0 > DRAW_WAIT_S:
+                break
+        self._drawn.clear()
 
     def cancel(self):
         """Thread-safe: the run stops at the generator's next yield."""
@@ -68,7 +89,10 @@ class StripWorker(QObject):
                 result, _ = bridge.drive(job(), relay, self._cancel.is_set)
                 results.append(result)
                 self.progress.emit((k + 1) / n, f"part {k + 1}/{n} done")
+                self._drawn.clear()
                 self.partial.emit(k, result)
+                if self._wait_for_draw and k < n - 1:
+                    self._wait_drawn()
             self.finished.emit(results)
         except bridge.Cancelled:
             self.cancelled.emit()
@@ -103,12 +127,13 @@ class RunController(QObject):
     def running(self) -> bool:
         return self._thread is not None
 
-    def start(self, jobs) -> StripWorker:
+    def start(self, jobs, wait_for_draw: bool = False) -> StripWorker:
+        """Run ``jobs`` in a new thread; ``wait_for_draw``: pause after each part until :meth:`drawn`."""
         if self._thread is not None:
             raise RuntimeError("a run is already going")
         thread = QThread()
         thread.setObjectName("seasheet-strip")
-        worker = StripWorker(jobs)
+        worker = StripWorker(jobs, wait_for_draw=wait_for_draw)
         worker.moveToThread(thread)
         for name in RELAYED:  # the controller re-emits the worker's signals on the GUI thread
             getattr(worker, name).connect(getattr(self, name))
@@ -123,6 +148,11 @@ class RunController(QObject):
     def cancel(self):
         if self._worker is not None:
             self._worker.cancel()
+
+    def drawn(self):
+        """The GUI thread has drawn the part last sent: a ``wait_for_draw`` run goes on."""
+        if self._worker is not None:
+            self._worker.drawn()
 
     def shutdown(self, timeout_ms: int = 30000) -> bool:
         """Ask the run to stop and wait for its thread; True when no thread is left."""

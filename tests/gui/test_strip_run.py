@@ -291,3 +291,47 @@ def test_status_is_for_the_user_and_follows_a_new_hull(make_window, qtbot, small
     assert "GUI block" not in w.progress.format() and "ms" not in w.progress.format()
     w.load_example("box")
     assert "finished" not in w.run_status.text() and "new hull" in w.run_status.text()
+
+
+def test_the_next_part_waits_until_the_gui_thread_has_drawn_this_one(make_window, qtbot, monkeypatch):
+    # issue 12 item 8: the GUI thread drew each part of an S-175 run while the worker already solved the next
+    # one (both cores, the GIL): the event loop stood still for 130-450 ms. Now the worker waits for the
+    # drawing; the redraw here takes 0.2 s, so a next part that did not wait would start before it ends
+    w = make_window()
+    monkeypatch.setattr(bridge, "strip_available", lambda: True)
+    drawn, seen = threading.Event(), []
+    real_redraw = w.redraw
+
+    def slow_redraw(*a, **kw):
+        if not w._new_parts:  # the "running" notes at the start
+            return real_redraw(*a, **kw)
+        time.sleep(0.2)  # a part arrived (a stand-in result: nothing to plot)
+        drawn.set()
+
+    def part(k):
+        def job():
+            seen.append((k, drawn.is_set()))
+            yield engine.Progress(0, 1, "fake")
+            return f"part {k}"
+        return job
+
+    monkeypatch.setattr(w, "redraw", slow_redraw)
+    monkeypatch.setattr(w, "strip_jobs", lambda *a: [part(0), part(1)])
+    monkeypatch.setattr(bridge, "combine_strip", lambda parts: parts[-1] if parts else None)
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=10000):
+        assert w.run_strip()
+    w.strip = w.strip_parts = None  # the stand-ins are not results
+    assert seen == [(0, False), (1, True)]
+
+
+def test_a_run_that_waits_for_drawing_never_stalls_without_it(qtbot, monkeypatch):
+    # a wait_for_draw run whose parts nobody draws goes on after gui.worker.DRAW_WAIT_S per part
+    from seasheet.gui import worker
+
+    monkeypatch.setattr(worker, "DRAW_WAIT_S", 0.05)
+    ctrl = RunController()
+    order = record(ctrl)
+    with qtbot.waitSignal(ctrl.stopped, timeout=10000):
+        ctrl.start([slow_job(n=2, dt=0.001)] * 3, wait_for_draw=True)
+    assert [o for o in order if o[0] in ("partial", "finished")] == [("partial", 0), ("partial", 1), ("partial", 2),
+                                                                     ("finished", 3)]

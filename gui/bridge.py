@@ -204,7 +204,9 @@ def reversed_note(hull) -> str | None:
 
 
 # the roll plot's warning while a run has no viscous roll damping (its full text: the run's notes)
-ROLL_UNDAMPED_SHORT = "⚠ no viscous roll damping: roll near resonance far too large (roll_damping_ratio = 0)"
+ROLL_UNDAMPED_SHORT = "⚠ no viscous roll damping"
+ROLL_UNDAMPED_TIP = ("⚠ no viscous roll damping (Strip options: roll_damping_ratio = 0): only wave radiation "
+                     "damps roll, so the roll RAO near its resonance is far too large")
 
 
 def roll_undamped(result) -> bool:

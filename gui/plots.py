@@ -20,6 +20,34 @@ COLORS = ("#1f5fbf", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b")
 STYLES = {"solid": Qt.SolidLine, "dash": Qt.DashLine, "dot": Qt.DotLine, "dashdot": Qt.DashDotLine}
 
 pg.setConfigOptions(antialias=True, background="w", foreground="k")
+Y_AXIS_WIDTH = 62
+"""Pixels of every plot's y-axis (label, ticks up to "-0.0005", "1e+06")."""
+
+
+def link_x_by_value(plots):
+    """Every plot shows the x range of the one last changed (auto-range, pan, zoom), value for value.
+
+    pyqtgraph's ``setXLink`` lines linked views up on screen instead: in a grid, a plot whose view box is
+    a few pixels narrower than the first's (another y-axis width, another column) showed another λ/L
+    range (0.43-1.54 beside 0.43-1.57), and one below a wider axis started 0.1 later."""
+    plots = list(plots)
+    busy = []
+
+    def follow(source, rng):
+        if busy:
+            return
+        busy.append(1)
+        try:
+            for p in plots:
+                if p.getViewBox() is not source and tuple(p.getViewBox().viewRange()[0]) != tuple(rng):
+                    p.getViewBox().setXRange(rng[0], rng[1], padding=0)
+        finally:
+            busy.clear()
+
+    for p in plots[1:]:
+        p.getViewBox().enableAutoRange(x=False)  # the first plot's auto-range sets the x range of all
+    for p in plots:
+        p.getViewBox().sigXRangeChanged.connect(follow)
 
 
 class _LazyPlots:
@@ -86,7 +114,6 @@ class PlotTab(_LazyPlots, QWidget):
         return self._widgets
 
     def _build(self):
-        first = None
         for n, spec in enumerate(self.specs):
             w = pg.PlotWidget()
             w.setMinimumSize(160, 120)
@@ -95,6 +122,9 @@ class PlotTab(_LazyPlots, QWidget):
             p.addLegend(offset=(-5, 5), labelTextSize="8pt", verSpacing=-6,
                         brush=pg.mkBrush(255, 255, 255, 140), pen=pg.mkPen("#ccc"))
             p.setTitle(spec.title, size="9pt")
+            # one width for every y-axis: the plots of a column line up, and an axis that changes its
+            # ticks ("-200" after "0.8") no longer re-lays out its plot
+            p.getAxis("left").setWidth(Y_AXIS_WIDTH)
             for s in spec.series:
                 pen = pg.mkPen(COLORS[s.color % len(COLORS)], width=2 if s.side == "strip" else 1.6, style=STYLES[s.style])
                 self._curves[(spec.key, s.label)] = p.plot([], [], pen=pen, name=s.label)
@@ -102,14 +132,11 @@ class PlotTab(_LazyPlots, QWidget):
             line.setVisible(False)
             p.addItem(line, ignoreBounds=True)
             self._lines.append(line)
-            if first is None:
-                first = p
-            else:
-                p.setXLink(first)
             self._plots[spec.key] = p
             self._widgets[spec.key] = w
             w.scene().sigMouseMoved.connect(lambda pos, p=p: self._mouse_moved(p, pos))
             self._grid.addWidget(w, n // self._columns, n % self._columns)
+        link_x_by_value(self._plots.values())
 
     # ---------------------------------------------------------------- data
     def set_axes(self, xlabel: str, xunit: str, ylabels: dict[str, tuple[str, str]]):
@@ -144,15 +171,18 @@ class PlotTab(_LazyPlots, QWidget):
                 vb.updateAutoRange()
             vb.updateMatrix()  # the view transform too (else applied in the paint, asking for another)
 
-    def set_note(self, key: str, note: str):
+    def set_note(self, key: str, note: str, tip: str = ""):
+        """A short note after the plot's title (a title wider than its plot is cut), and the whole
+        explanation ``tip`` (default: the note) in the plot's tooltip."""
         notes = self.__dict__.setdefault("_notes", {})
-        if notes.get(key) == note:
+        if notes.get(key) == note and self.widgets[key].toolTip() == (tip or note):
             return
         notes[key] = note
         spec = next(s for s in self.specs if s.key == key)
         color = "#b45309" if note.startswith("⚠") else "#888"  # a warning stands out from a plain note
         title = spec.title if not note else f"{spec.title} <span style='color:{color}'>({note})</span>"
         self.plots[key].setTitle(title, size="9pt")
+        self.widgets[key].setToolTip(tip or note)
 
     def data(self, key: str, label: str):
         return self._data.get((key, label))
@@ -297,7 +327,6 @@ class SectionsTab(_LazyPlots, QWidget):
 
     def _build(self):
         """The six plots, x-linked (built on first use, see _LazyPlots)."""
-        first = None
         for n, (key, _a, _b, kind, unit) in enumerate(self.KEYS):
             w = pg.PlotWidget()
             p = w.getPlotItem()
@@ -305,13 +334,11 @@ class SectionsTab(_LazyPlots, QWidget):
             p.showGrid(x=True, y=True, alpha=0.25)
             p.setLabel("bottom", "x (forward from midship)", units="m")
             p.setLabel("left", unit)
+            p.getAxis("left").setWidth(Y_AXIS_WIDTH)
             self._curves[key] = p.plot([], [], pen=pg.mkPen(COLORS[0], width=2), symbol="o", symbolSize=3)
-            if first is None:
-                first = p
-            else:
-                p.setXLink(first)
             self._plots[key] = p
             self._grid.addWidget(w, n // 3, n % 3)
+        link_x_by_value(self._plots.values())
 
     def lam(self) -> float:
         return float(self.wavelength.currentData())

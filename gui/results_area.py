@@ -261,16 +261,22 @@ class ResultsArea:
                         else:
                             y = None
                     tab.set_series(spec.key, s.label, x, y)
-                notes = []
+                notes, tips = [], []  # short notes for the title, their explanations for the tooltip
                 if any(s.side == curves.FORM for s in spec.series) and not has_f:
                     notes.append("formula: not available yet" if self.formula is None else "formula: n/a")
+                    tips.append("formula: the closed-form side gives no curve for this quantity" if self.formula
+                                is not None else "formula: waiting for valid inputs")
                 if any(s.side == curves.STRIP for s in spec.series) and not has_s:
                     notes.append(self._strip_note())
+                    tips.append(notes[-1])
                 elif has_s and zero_s:
-                    notes.append("strip: 0 by symmetry (head or following seas on a port-starboard symmetric hull)")
+                    notes.append("strip: 0 by symmetry")
+                    tips.append("strip: exactly 0 by symmetry in head or following seas on a port-starboard "
+                                "symmetric hull")
                 if spec.key == "roll" and has_s and not zero_s and bridge.roll_undamped(self.strip):
                     notes.insert(0, bridge.ROLL_UNDAMPED_SHORT)
-                tab.set_note(spec.key, "; ".join(notes))
+                    tips.insert(0, bridge.ROLL_UNDAMPED_TIP)
+                tab.set_note(spec.key, "; ".join(notes), "\n".join(tips))
             tab.set_axes(xlab, xunit, ylabels)
             tab.settle()
 

@@ -3,8 +3,10 @@
 ``xvfb-run -s "-screen 0 1600x1000x24" python3 -m seasheet.gui.screenshot docs/screenshot.png``.
 
 Opens the main window as ``seasheet`` does (modified Wigley at first start, settings in a temporary
-folder so the user's are untouched), runs strip theory for the default conditions in the worker, waits
-for it, selects ``--tab`` and saves ``QWidget.grab()`` of the window to the path given.
+folder so the user's are untouched), optionally imports ``--offsets`` and types ``--cell`` values,
+runs strip theory for the default conditions in the worker, waits for it, selects ``--tab``,
+``--input-tab``, ``--speed`` and ``--heading`` and saves ``QWidget.grab()`` of the window to the path
+given. The screenshots in docs/ and the commands that made them: docs/screenshots.md.
 """
 
 from __future__ import annotations
@@ -20,6 +22,13 @@ def main(argv=None) -> int:
     ap.add_argument("out")
     ap.add_argument("--tab", default="Coefficients")
     ap.add_argument("--size", default="1600x1000")
+    ap.add_argument("--offsets", help="an offsets file to import first (as File → Import offsets reads it)")
+    ap.add_argument("--cell", action="append", default=[], metavar="TABLE:NAME=VALUE",
+                    help="type VALUE into the input table's cell, e.g. mass:KG=9.55 (repeatable)")
+    ap.add_argument("--input-tab", help="the input tab to show, e.g. Mass")
+    ap.add_argument("--speed", type=float, help="the Froude number to show")
+    ap.add_argument("--heading", type=float, help="the heading to show, degrees")
+    ap.add_argument("--no-run", action="store_true", help="no strip run")
     args = ap.parse_args(argv)
 
     from PySide6.QtCore import QEventLoop, QSettings, QTimer
@@ -34,14 +43,28 @@ def main(argv=None) -> int:
     w.resize(W, H)
     w.show()
     app.processEvents()
+    if args.offsets:
+        w.import_offsets(args.offsets)
+    tables = {"particulars": w.m_part, "mass": w.m_mass, "conditions": w.m_cond, "options": w.m_opt}
+    for c in args.cell:
+        table, _, rest = c.partition(":")
+        name, _, value = rest.partition("=")
+        m = tables[table.lower()]
+        m.setData(m.index(m.names().index(name), 2), value)  # as the cell editor does
+    app.processEvents()
     loop = QEventLoop()
     w.run_controller().stopped.connect(loop.quit)
     QTimer.singleShot(600000, loop.quit)
-    if w.run_strip():
+    if not args.no_run and w.run_strip():
         loop.exec()
     names = [w.plot_tabs.tabText(i) for i in range(w.plot_tabs.count())]
     if args.tab in names:
         w.plot_tabs.setCurrentIndex(names.index(args.tab))
+    if args.input_tab:
+        w.input_tabs.setCurrentIndex([w.input_tabs.tabText(i) for i in range(w.input_tabs.count())].index(args.input_tab))
+    for combo, v in ((w.speed, args.speed), (w.heading, args.heading)):
+        if v is not None:
+            combo.setCurrentIndex(next(i for i in range(combo.count()) if abs(combo.itemData(i) - v) < 1e-9))
     QTimer.singleShot(300, app.quit)
     app.exec()
     ok = w.grab().save(args.out)

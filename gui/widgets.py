@@ -129,6 +129,8 @@ class HullView(QWidget):
         self.wl = pg.PlotWidget(title="waterline half-breadth b(x)")
         self.wl.setLabel("bottom", "x (forward from midship)", units="m")
         self.wl.setLabel("left", "b", units="m")
+        for w in (self.area, self.wl):  # one y-axis width: the two plots' x-axes line up, value for value
+            w.getAxis("left").setWidth(62)
         self.wl.setXLink(self.area)
         for w in (self.area, self.wl):
             w.showGrid(x=True, y=True, alpha=0.2)

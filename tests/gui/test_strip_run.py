@@ -66,7 +66,9 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
     # the comparison table now has strip values and deviations at the check points it covers
     fv, sv, dv = w.compare.cells[(2, 0)]  # λ/L 1.0, A33
     assert sv == pytest.approx(float(y[1]), rel=1e-12) and dv == pytest.approx((fv - sv) / abs(sv), rel=1e-12)
-    assert np.isfinite(w.last_run_block_ms) and w.last_run_block_ms < 1000.0  # hang guard; target 100 ms in benchmarks/gui.md
+    # the meter ran (a hang guard, not a speed test: 1 s failed twice at a load average of 10 on 2 cores, the
+    # first run of a process loading numba's cache; the 100 ms target and its figures: benchmarks/gui.md)
+    assert np.isfinite(w.last_run_block_ms) and w.last_run_block_ms < 10000.0
     assert "finished" in w.run_status.text()
     # a tab not drawn yet is built and drawn when shown: the heave RAO magnitude of the run
     assert not w.tabs["Motions"].built
@@ -335,3 +337,29 @@ def test_a_run_that_waits_for_drawing_never_stalls_without_it(qtbot, monkeypatch
         ctrl.start([slow_job(n=2, dt=0.001)] * 3, wait_for_draw=True)
     assert [o for o in order if o[0] in ("partial", "finished")] == [("partial", 0), ("partial", 1), ("partial", 2),
                                                                      ("finished", 3)]
+
+
+@needs_strip
+@pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()
+def test_head_seas_motions_tab_at_1280_by_720_titles_whole_and_x_axes_aligned(make_window, qtbot, cell, small):
+    # issue 12 item 2 and 7, seen in the S-175 screenshot under Xvfb: the "0 by symmetry" note cut the titles
+    # ("sway RAO (strip: 0 by symmetry (head or followi"), and the plots below a narrower y-axis showed another
+    # λ/L range (pyqtgraph lines linked x-axes up on screen); at 1280 × 720 every title fits its plot, its
+    # explanation is in the plot's tooltip, and every plot of the tab shows the same x range
+    w = make_window(parts=1)
+    w.show()
+    w.resize(1280, 720)
+    small(w)
+    cell(w.m_cond, "headings_deg", "180")
+    w.plot_tabs.setCurrentWidget(w.tabs["Motions"])
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    qtbot.wait(200)
+    tab = w.tabs["Motions"]
+    assert "symmetric hull" in tab.widgets["sway"].toolTip()
+    ranges = set()
+    for key, p in tab.plots.items():
+        title = p.titleLabel.item.boundingRect().width()
+        assert title <= p.vb.width() + p.getAxis("left").width(), (key, p.titleLabel.text)
+        ranges.add(tuple(round(v, 9) for v in p.vb.viewRange()[0]))
+    assert len(ranges) == 1, ranges

@@ -135,6 +135,11 @@ def hydrostatics_of(hull) -> dict[str, float]:
     return {k: float(v) for k, v in d.items() if isinstance(v, (int, float, np.floating))}
 
 
+def hydrostatics_fields(hull) -> dict[str, tuple[str, str]]:
+    """``{name: (unit, description)}`` of the hull's hydrostatics record (engine.field_info)."""
+    return engine.field_info(type(hull.hydrostatics()))
+
+
 def geometry_particulars(hull, KG: float = math.nan, LCG: float = math.nan) -> dict[str, float]:
     """Particulars as the geometry gives them (the table's 'geometry' column): L, B, d, Cb, Cw, Cm,
     xf = LCF − LCG, and with the entered KG (else the hull's) OG = d − KG, GM = KB + BM − KG,

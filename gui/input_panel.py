@@ -91,7 +91,7 @@ class InputPanel:
         self.offsets_switch.addItem("points per section", "points")
         self.offsets_switch.addItem("stations × waterlines", "grid")
         self.offsets_switch.setToolTip(
-            "the two layouts engine.load_hull reads: one row per point (station, x, y, z), or a grid of "
+            "the two layouts SeaSheet reads from CSV or Excel files: one row per point (station, x, y, z), or a grid of "
             "half-breadths with stations as rows and waterline heights as columns; switching converts the "
             "table (without loss where it can, and says so where it cannot)")
         self.offsets_switch.currentIndexChanged.connect(lambda _i: self.set_offsets_view(self.offsets_switch.currentData()))
@@ -158,6 +158,7 @@ class InputPanel:
 
     def _refresh_geometry(self):
         vals_m, _ = self.m_mass.values()
+        fields = None
         if self.hull is None:
             geo, panels, hydro = {}, None, None
         else:
@@ -168,11 +169,12 @@ class InputPanel:
                 panels = None
             try:
                 hydro = bridge.hydrostatics_of(self.hull)
+                fields = bridge.hydrostatics_fields(self.hull)
             except Exception:  # noqa: BLE001
                 hydro = None
         self.m_part.set_geometry(geo)
         self.m_mass.set_geometry(geo)
-        self.hull_view.set_hull(panels, hydro)
+        self.hull_view.set_hull(panels, hydro, fields)
 
     def _redraw_body_plan(self):
         vals, _ = self.m_part.values()
@@ -367,6 +369,6 @@ class InputPanel:
         self._on_edited("")
         self._redraw_body_plan()
         self._mark_dirty()
-        self.say("hull synthesised from the particulars (engine.hull_from_particulars): " +
+        self.say("hull synthesised from the particulars: " +
                  "; ".join(getattr(hull, "notes", ())[:2]))
         return hull

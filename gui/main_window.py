@@ -151,7 +151,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, Proj
             em.addAction(a)
         em.addSeparator()
         a = QAction("Synthesize the hull from the particulars", self)
-        a.setToolTip("a plausible hull whose Cb, Cw and LCF reproduce the particulars (engine.hull_from_particulars), "
+        a.setToolTip("a plausible hull whose Cb, Cw and LCF reproduce the particulars, "
                      "so strip theory can run when only particulars are known")
         a.triggered.connect(lambda _=False: self.hull_from_particulars())
         em.addAction(a)

@@ -20,8 +20,6 @@ COLORS = ("#1f5fbf", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b")
 STYLES = {"solid": Qt.SolidLine, "dash": Qt.DashLine, "dot": Qt.DotLine, "dashdot": Qt.DashDotLine}
 
 pg.setConfigOptions(antialias=True, background="w", foreground="k")
-Y_AXIS_WIDTH = 62
-"""Pixels of every plot's y-axis (label, ticks up to "-0.0005", "1e+06")."""
 
 
 def link_x_by_value(plots):
@@ -122,9 +120,6 @@ class PlotTab(_LazyPlots, QWidget):
             p.addLegend(offset=(-5, 5), labelTextSize="8pt", verSpacing=-6,
                         brush=pg.mkBrush(255, 255, 255, 140), pen=pg.mkPen("#ccc"))
             p.setTitle(spec.title, size="9pt")
-            # one width for every y-axis: the plots of a column line up, and an axis that changes its
-            # ticks ("-200" after "0.8") no longer re-lays out its plot
-            p.getAxis("left").setWidth(Y_AXIS_WIDTH)
             for s in spec.series:
                 pen = pg.mkPen(COLORS[s.color % len(COLORS)], width=2 if s.side == "strip" else 1.6, style=STYLES[s.style])
                 self._curves[(spec.key, s.label)] = p.plot([], [], pen=pen, name=s.label)
@@ -334,7 +329,6 @@ class SectionsTab(_LazyPlots, QWidget):
             p.showGrid(x=True, y=True, alpha=0.25)
             p.setLabel("bottom", "x (forward from midship)", units="m")
             p.setLabel("left", unit)
-            p.getAxis("left").setWidth(Y_AXIS_WIDTH)
             self._curves[key] = p.plot([], [], pen=pg.mkPen(COLORS[0], width=2), symbol="o", symbolSize=3)
             self._plots[key] = p
             self._grid.addWidget(w, n // 3, n % 3)

@@ -341,9 +341,13 @@ class ResultsArea:
                     table[col] = (curves.at_points(grid, np.abs(np.asarray(side[q]).reshape(-1)), curves.CHECK_POINTS),
                                   table[col][1])
         self.compare.set_values(table)
-        src = ("engine.compare of this run" if cmp is not None else "formula only: run strip (F5) for the deviations")
-        self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: (formula − strip)/|strip| "
-                                   f"({src}; values in the tooltips; R_AW: Liu 2020 vs strip EXACT free)")
+        if cmp is not None:
+            self.compare_label.setText(
+                f"Formula vs strip at Fn {fn:g}, β {beta:g}°: deviation (formula − strip)/|strip| of this run "
+                "(both values in each cell's tooltip; R_AW: Liu & Papanikolaou 2020 against strip EXACT, free ship)")
+        else:
+            self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: formula values only; "
+                                       "run strip (▶ Run strip, F5) for the deviations")
 
     def export_plots(self, folder, ext: str = ".png") -> list[Path]:
         tab = self.plot_tabs.currentWidget()

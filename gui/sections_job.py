@@ -67,7 +67,7 @@ class SectionsJob:
             self._sec_run.cancel()
             return
         if not bridge.available("solve_section"):
-            self.sections_tab.info.setText("engine.solve_section is not available yet")
+            self.sections_tab.info.setText("the 2D section solver is not available in this installation")
             return
         self._sec_key = key
         self.sections_tab.info.setText(f"computing the sections at ω = {omega:.4g} rad/s …")

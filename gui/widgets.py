@@ -129,8 +129,6 @@ class HullView(QWidget):
         self.wl = pg.PlotWidget(title="waterline half-breadth b(x)")
         self.wl.setLabel("bottom", "x (forward from midship)", units="m")
         self.wl.setLabel("left", "b", units="m")
-        for w in (self.area, self.wl):  # one y-axis width: the two plots' x-axes line up, value for value
-            w.getAxis("left").setWidth(62)
         self.wl.setXLink(self.area)
         for w in (self.area, self.wl):
             w.showGrid(x=True, y=True, alpha=0.2)
@@ -139,13 +137,16 @@ class HullView(QWidget):
         pl.addWidget(self.area)
         pl.addWidget(self.wl)
         lay.addWidget(plots, 3)
-        self.table = QTableWidget(0, 2)
-        self.table.setHorizontalHeaderLabels(["hydrostatics (geometry)", "value"])
+        self.table = QTableWidget(0, 3)
+        self.table.setHorizontalHeaderLabels(["hydrostatics (geometry)", "value", "unit"])
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.Stretch)
+        self.table.horizontalHeader().setSectionResizeMode(2, QHeaderView.ResizeToContents)
         self.table.setEditTriggers(QAbstractItemView.NoEditTriggers)
         lay.addWidget(self.table, 2)
 
-    def set_hull(self, panels, hydro: dict | None):
+    def set_hull(self, panels, hydro: dict | None, fields: dict | None = None):
+        """panels: the hull's PanelSet (or None); hydro: {name: value}; fields: {name: (unit, description)}
+        (engine.field_info of the hydrostatics record): the unit column and each name's tooltip."""
         if panels is not None:
             self._area.setData(np.asarray(panels.x), np.asarray(panels.area))
             self._wlc.setData(np.asarray(panels.x), np.asarray(panels.half_breadth))
@@ -154,9 +155,14 @@ class HullView(QWidget):
             self._wlc.setData([], [])
         hydro = hydro or {}
         self.table.setRowCount(len(hydro))
+        fields = fields or {}
         for r, (k, v) in enumerate(hydro.items()):
-            self.table.setItem(r, 0, QTableWidgetItem(k))
+            unit, doc = fields.get(k, ("", ""))
+            name = QTableWidgetItem(k)
+            name.setToolTip(doc)
+            self.table.setItem(r, 0, name)
             self.table.setItem(r, 1, QTableWidgetItem(f"{v:.6g}" if isinstance(v, float) else str(v)))
+            self.table.setItem(r, 2, QTableWidgetItem("" if unit == "-" else unit))
 
 
 _BAND_COLOR = {"green": (200, 240, 200), "amber": (255, 240, 170), "red": (255, 190, 190),

@@ -70,6 +70,7 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
     # first run of a process loading numba's cache; the 100 ms target and its figures: benchmarks/gui.md)
     assert np.isfinite(w.last_run_block_ms) and w.last_run_block_ms < 10000.0
     assert "finished" in w.run_status.text()
+    assert "of this run" in w.compare_label.text() and "engine." not in w.compare_label.text()
     # a tab not drawn yet is built and drawn when shown: the heave RAO magnitude of the run
     assert not w.tabs["Motions"].built
     w.plot_tabs.setCurrentWidget(w.tabs["Motions"])

@@ -271,7 +271,7 @@ def test_missing_strip_shows_not_available(window, monkeypatch):
     monkeypatch.setattr(bridge, "strip_available", lambda: False)
     window.redraw()
     assert "not available yet" in window.tabs["Coefficients"].plots["A33"].titleLabel.text
-    assert window.run_strip() is False and "not available yet" in window.run_status.text()
+    assert window.run_strip() is False and "not available in this installation" in window.run_status.text()
 
 
 def test_compare_table_colours_formula_only_until_strip(window):
@@ -502,3 +502,29 @@ def test_every_input_row_is_in_view(make_window, qtbot, size):
                 r = v.visualRect(m.index(row, col))
                 assert port.contains(r), (m.names()[row], col, r, port)
         assert not v.verticalScrollBar().isVisible() and not v.horizontalScrollBar().isVisible()
+
+
+def test_what_the_window_says_names_no_engine_function(window):
+    # issue 12 item 7: a new user read "engine.compare of this run", "(engine.hull_from_particulars)" and
+    # "the two layouts engine.load_hull reads": every label, action, tooltip and status the window shows
+    # speaks of the ship, not of the Python API (the Conventions dialog documents the API on purpose)
+    from PySide6.QtGui import QAction
+    from PySide6.QtWidgets import QComboBox, QLabel
+
+    window.hull_from_particulars()
+    texts = [window.status.toolTip(), window.run_status.toolTip(), window.compare_label.text()]
+    for w in window.findChildren(QLabel) + window.findChildren(QComboBox):
+        texts += [w.toolTip()] + ([w.text()] if isinstance(w, QLabel) else [])
+    for a in window.findChildren(QAction):
+        texts += [a.text(), a.toolTip()]
+    assert len(texts) > 40
+    assert [t for t in texts if "engine." in t] == []
+
+
+def test_hull_tab_hydrostatics_show_units_and_say_what_each_is(window):
+    # issue 12 item 7: the Hull tab listed "volume 0.0262", "lcb", "i_t" without units or meaning
+    t = window.hull_view.table
+    rows = {t.item(r, 0).text(): r for r in range(t.rowCount())}
+    assert t.item(rows["volume"], 2).text() == "m³" and "volume" in t.item(rows["volume"], 0).toolTip().lower()
+    assert t.item(rows["i_t"], 2).text() == "m⁴" and t.item(rows["lcb"], 0).toolTip().endswith("+ forward")
+    assert t.item(rows["Cb"], 2).text() == ""  # a coefficient has no unit (engine.field_info's "-")

@@ -95,7 +95,7 @@ class StripRun:
             self.say_run("strip: no hull geometry (the hull module is not available yet)")
             return False
         if not bridge.strip_available():
-            self.say_run("strip: the strip solver is not available in this installation")
+            self.say_run("strip: not available in this installation")
             return False
         cond, opts = record.conditions, record.options
         try:

@@ -172,6 +172,9 @@ class InputPanel:
                 fields = bridge.hydrostatics_fields(self.hull)
             except Exception:  # noqa: BLE001
                 hydro = None
+            if hydro:  # the Hull tab shows G where the Mass tab puts it (the hull's own KG 9.27 stayed there)
+                hydro.update({k: vals_m[k] for k in ("KG", "OG", "LCG", "GM", "GML")
+                              if k in hydro and math.isfinite(vals_m.get(k, math.nan))})
         self.m_part.set_geometry(geo)
         self.m_mass.set_geometry(geo)
         self.hull_view.set_hull(panels, hydro, fields)
@@ -265,6 +268,8 @@ class InputPanel:
         self._edit_t0 = time.perf_counter()
         if name in bridge.VERTICAL:
             self._follow_mass(name)
+        if name in bridge.VERTICAL + ("LCG", "*"):
+            self._refresh_geometry()  # before the flags below: they compare with the geometry of this mass set
         _record, problems = self.inputs()
         for m in (self.m_part, self.m_mass, self.m_cond, self.m_opt):
             m.set_problems(problems)
@@ -279,8 +284,6 @@ class InputPanel:
             self.problem_label.setStyleSheet(style)
         if name:
             self._mark_dirty()
-        if name in bridge.VERTICAL + ("LCG", "*"):
-            self._refresh_geometry()
         if name in ("froude", "headings_deg", "*"):
             self._fill_selectors()
         if name in ("d", "*"):

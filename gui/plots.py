@@ -166,6 +166,19 @@ class PlotTab(_LazyPlots, QWidget):
                 vb.updateAutoRange()
             vb.updateMatrix()  # the view transform too (else applied in the paint, asking for another)
 
+    def set_zero(self, key: str, zero: bool):
+        """``zero``: every curve drawn is exactly 0 (by symmetry): the y-axis spans ±1 of the plot's unit
+        instead of whatever range the last non-zero curves left; otherwise the y-axis auto-ranges again."""
+        zeros = self.__dict__.setdefault("_zero", set())
+        vb = self.plots[key].getViewBox()
+        if zero:
+            zeros.add(key)
+            if tuple(vb.viewRange()[1]) != (-1.0, 1.0):
+                vb.setYRange(-1.0, 1.0, padding=0)
+        elif key in zeros:
+            zeros.discard(key)
+            vb.enableAutoRange(y=True)
+
     def set_note(self, key: str, note: str, tip: str = ""):
         """A short note after the plot's title (a title wider than its plot is cut), and the whole
         explanation ``tip`` (default: the note) in the plot's tooltip."""

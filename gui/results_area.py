@@ -277,6 +277,7 @@ class ResultsArea:
                     notes.insert(0, bridge.ROLL_UNDAMPED_SHORT)
                     tips.insert(0, bridge.ROLL_UNDAMPED_TIP)
                 tab.set_note(spec.key, "; ".join(notes), "\n".join(tips))
+                tab.set_zero(spec.key, has_s and zero_s and not has_f)
             tab.set_axes(xlab, xunit, ylabels)
             tab.settle()
 

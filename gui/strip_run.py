@@ -36,6 +36,7 @@ class StripRun:
         self.progress.setRange(0, 1000)
         self.progress.setMinimumWidth(420)
         self.progress.setFormat("strip: idle")
+        self.progress.setValue(0)  # a bar never set (value −1) shows no text at all
         self.progress.setTextVisible(True)
         self.cancel_button = QPushButton("Cancel")
         self.cancel_button.setEnabled(False)

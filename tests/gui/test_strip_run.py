@@ -358,6 +358,9 @@ def test_head_seas_motions_tab_at_1280_by_720_titles_whole_and_x_axes_aligned(ma
     qtbot.wait(200)
     tab = w.tabs["Motions"]
     assert "symmetric hull" in tab.widgets["sway"].toolTip()
+    # a curve that is exactly 0 is drawn on ±1 of its unit, not on the range the 135° curves left
+    assert all(tuple(tab.plots[k].vb.viewRange()[1]) == (-1.0, 1.0) for k in ("sway", "roll", "yaw"))
+    assert tuple(tab.plots["heave"].vb.viewRange()[1]) != (-1.0, 1.0)
     ranges = set()
     for key, p in tab.plots.items():
         title = p.titleLabel.item.boundingRect().width()

@@ -528,3 +528,19 @@ def test_hull_tab_hydrostatics_show_units_and_say_what_each_is(window):
     assert t.item(rows["volume"], 2).text() == "m³" and "volume" in t.item(rows["volume"], 0).toolTip().lower()
     assert t.item(rows["i_t"], 2).text() == "m⁴" and t.item(rows["lcb"], 0).toolTip().endswith("+ forward")
     assert t.item(rows["Cb"], 2).text() == ""  # a coefficient has no unit (engine.field_info's "-")
+
+
+def test_kg_edit_on_the_s175_reaches_the_warning_line_and_the_hull_tab(window, cell, s175_path):
+    # issue 12 item 3, seen in the Xvfb screenshot of the Mass tab: after KG 9.55 on the imported S-175 the
+    # geometry column agreed (✓) while the line below still said "differs from the geometry …: OG, GM"
+    # (flagged against the old KG), the Hull tab still listed KG 9.27049, and the progress bar showed no text
+    window.import_offsets(s175_path)
+    assert cell(window.m_mass, "KG", "9.55")  # source: shared/data/README.md, KG 9.55 m
+    vals, _ = window.m_mass.values()
+    assert window.m_mass.flagged() == [] and "differs" not in window.problem_label.text()
+    t = window.hull_view.table
+    hull_tab = {t.item(r, 0).text(): float(t.item(r, 1).text()) for r in range(t.rowCount())}
+    for k in ("KG", "OG", "GM", "GML"):
+        assert hull_tab[k] == pytest.approx(vals[k], rel=1e-5), k
+    assert hull_tab["KG"] == pytest.approx(9.55)
+    assert window.progress.text() == "strip: idle"

@@ -45,11 +45,18 @@ class ResultsArea:
         self.compare_label = QLabel("Formula vs strip at this condition")
         self.compare_label.setWordWrap(True)  # a long title wraps instead of setting the window's width
         self.compare_label.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Preferred)
+        self.compare_label.setToolTip("R_AW: the formula side's added resistance is Liu & Papanikolaou (2020), the "
+                                      "strip side's the EXACT method with the ship free to move (not held fixed)")
         cl.addWidget(self.compare_label)
         self.compare = CompareTable()
+        # the header and all 4 rows in view (at 1280 × 720 the table showed 2 and a scroll bar)
+        t = self.compare
+        t.setMinimumHeight(t.horizontalHeader().sizeHint().height() + 2 * t.frameWidth()
+                           + sum(t.verticalHeader().sectionSize(r) for r in range(t.rowCount())))
         cl.addWidget(self.compare)
         right.addWidget(cmp_box)
-        right.setSizes([720, 130])  # the comparison table: header and 4 rows
+        right.setCollapsible(1, False)
+        right.setSizes([720, 130])
         return right
 
     def _build_view_toolbar(self):
@@ -343,9 +350,8 @@ class ResultsArea:
                                   table[col][1])
         self.compare.set_values(table)
         if cmp is not None:
-            self.compare_label.setText(
-                f"Formula vs strip at Fn {fn:g}, β {beta:g}°: deviation (formula − strip)/|strip| of this run "
-                "(both values in each cell's tooltip; R_AW: Liu & Papanikolaou 2020 against strip EXACT, free ship)")
+            self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: deviation (formula − strip)/|strip| "
+                                       "of this run (both values in each cell's tooltip)")
         else:
             self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: formula values only; "
                                        "run strip (▶ Run strip, F5) for the deviations")

@@ -478,6 +478,10 @@ def test_window_fits_1280_by_720(make_window, qtbot):
     assert bar.bottom() < w.height() and bar.right() < w.width()
     table = w.compare.mapTo(w, w.compare.rect().bottomRight())
     assert table.x() <= w.width() and table.y() <= w.height()
+    # and every row of the comparison table is in view (it showed 2 of its 4 rows and a scroll bar)
+    port = w.compare.viewport().rect()
+    for row in range(w.compare.rowCount()):
+        assert port.contains(w.compare.visualItemRect(w.compare.item(row, 0))), row
 
 
 @pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()

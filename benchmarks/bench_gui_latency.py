@@ -18,6 +18,8 @@
    (``gui.widgets.BlockMeter``) runs from the click until 0.5 s after the hull is on screen, so the
    paints and timers the import leaves behind are counted. Then strip runs of the S-175 at the window's
    default conditions (2 speeds × 2 headings × 28 λ/L), with the window's own meter. Target 100 ms.
+   Both meters also report the GUI thread's own CPU time (``time.thread_time``) in the longest gap: on a
+   machine shared by many processes the gap is mostly the wait for a core.
    ``--cases import`` runs this case only.
 Results are printed as a markdown table (medians and maxima) for benchmarks/gui.md.
 """
@@ -120,16 +122,20 @@ def main(argv=None):
         print(row.format("forced QWidget.repaint() of the whole window right after (nothing changed, caches warm; ms)",
                          statistics.median(full), max(full), len(full), "-"))
     if imports:
-        blocks, secs, run_blocks = imports
+        blocks, secs, run_blocks, cpus, run_cpus = imports
         print(row.format("S-175 import: longest GUI block, click to 0.5 s after it is shown, first (ms)", blocks[0],
                          blocks[0], 1, 100))
         if len(blocks) > 1:
             print(row.format("S-175 import: longest GUI block, later imports (ms)", statistics.median(blocks[1:]),
                              max(blocks[1:]), len(blocks) - 1, 100))
+        print(row.format("S-175 import: the GUI thread's CPU time in that longest block (ms)", statistics.median(cpus),
+                         max(cpus), len(cpus), "-"))
         print(row.format("S-175 import: click to hull on screen (ms)", statistics.median(secs), max(secs), len(secs), "-"))
         if run_blocks:
             print(row.format("S-175 strip run after the import: longest GUI block, 3 parts (ms)",
                              statistics.median(run_blocks), max(run_blocks), len(run_blocks), 100))
+            print(row.format("S-175 strip run: the GUI thread's CPU time in that longest block (ms)",
+                             statistics.median(run_cpus), max(run_cpus), len(run_cpus), "-"))
     if not runs:
         return 0
     for parts in (3, 1):
@@ -158,10 +164,25 @@ def bench_import(app, w, wait, n_imports, n_runs):
         QTimer.singleShot(ms, loop.quit)
         loop.exec()
 
+    class CpuMeter(BlockMeter):
+        """BlockMeter that also keeps the GUI thread's own CPU time in its longest gap (time.thread_time):
+        on a loaded machine the wall-clock gap is mostly waiting for a core, the CPU time is the GUI's work."""
+
+        def start(self):
+            self.max_gap_cpu_ms, self._cpu = 0.0, time.thread_time()
+            super().start()
+
+        def _tick(self):
+            now, cpu = time.perf_counter(), time.thread_time()
+            if self._last is not None and 1000.0 * (now - self._last) > self.max_gap_ms:
+                self.max_gap_cpu_ms = 1000.0 * (cpu - self._cpu)
+            self._cpu = cpu
+            super()._tick()
+
     path = str(importlib.resources.files("seasheet.resources") / "s175_offsets.csv")
     w.ask_path = lambda *a: path
-    meter = BlockMeter(5)
-    blocks, secs = [], []
+    meter = CpuMeter(5)
+    blocks, secs, cpus = [], [], []
     for _ in range(n_imports):
         w.load_example("modified-wigley")
         settle(300)
@@ -173,13 +194,16 @@ def bench_import(app, w, wait, n_imports, n_runs):
         secs.append(1000 * (time.perf_counter() - t0))
         settle(500)
         blocks.append(meter.stop())
-    run_blocks = []
+        cpus.append(meter.max_gap_cpu_ms)
+    run_blocks, run_cpus = [], []
+    w._meter = CpuMeter(5, w)  # the window's own meter, which also keeps the GUI thread's CPU time
     for _ in range(n_runs):
         w.parts = 3
         w.run_strip()
         wait(w.run_controller().stopped)
         run_blocks.append(w.last_run_block_ms)
-    return blocks, secs, run_blocks
+        run_cpus.append(w._meter.max_gap_cpu_ms)
+    return blocks, secs, run_blocks, cpus, run_cpus
 
 
 if __name__ == "__main__":

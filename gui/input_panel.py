@@ -297,6 +297,8 @@ class InputPanel:
             if not vals:
                 continue
             cur = combo.currentData()
+            if [combo.itemData(i) for i in range(combo.count())] == [float(v) for v in vals]:
+                continue  # the same choices (a new hull keeps the conditions): no refill, no toolbar re-layout
             combo.blockSignals(True)
             combo.clear()
             for v in vals:

@@ -42,9 +42,9 @@ class ImportedOffsets:
 def read_offsets(path, x_positive: str = "forward", **kw) -> ImportedOffsets:
     """Read an offsets file (CSV/XLSX) as engine.load_hull does, in the thread that calls it.
 
-    A file whose header says x is positive aft is read that way. Everything the window then draws that is
-    computed from the hull (the sections of the offsets table and the Hull tab, the hydrostatics; the hull
-    keeps them) is computed here too, so the GUI thread only reads it. Raises engine.InputError or OSError.
+    A file whose header says x is positive aft is read that way. The sections the window then draws (the
+    offsets table's and the Hull tab's; the hull keeps them) are built here too, so the GUI thread only
+    reads them. Raises engine.InputError or OSError.
     """
     hull = bridge.load_hull(path, x_positive=x_positive, **kw)
     if x_positive == "forward" and any(n.startswith(AFT_HEADER_NOTE) for n in getattr(hull, "notes", ())):
@@ -55,7 +55,6 @@ def read_offsets(path, x_positive: str = "forward", **kw) -> ImportedOffsets:
             hull.panels(n)
         except bridge.InputError:
             pass  # the window says so when it draws them
-    hull.hydrostatics()
     grid = files.grid_rows(path) if x_positive == "forward" and kw.get("x_origin", "midship") == "midship" else None
     return ImportedOffsets(str(Path(path).absolute()), hull, x_positive, bridge.reversed_note(hull), grid, dict(kw))
 

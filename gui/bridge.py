@@ -145,6 +145,11 @@ def hydrostatics_of(hull) -> dict[str, float]:
     return {k: float(v) for k, v in d.items() if isinstance(v, (int, float, np.floating))}
 
 
+def hydrostatics_fields(hull) -> dict[str, tuple[str, str]]:
+    """``{name: (unit, description)}`` of the hull's hydrostatics record (engine.field_info)."""
+    return engine.field_info(type(hull.hydrostatics()))
+
+
 def geometry_particulars(hull, KG: float = math.nan, LCG: float = math.nan) -> dict[str, float]:
     """Particulars as the geometry gives them (the table's 'geometry' column): L, B, d, Cb, Cw, Cm,
     xf = LCF − LCG, and with the entered KG (else the hull's) OG = d − KG, GM = KB + BM − KG,
@@ -214,7 +219,9 @@ def reversed_note(hull) -> str | None:
 
 
 # the roll plot's warning while a run has no viscous roll damping (its full text: the run's notes)
-ROLL_UNDAMPED_SHORT = "⚠ no viscous roll damping: roll near resonance far too large (roll_damping_ratio = 0)"
+ROLL_UNDAMPED_SHORT = "⚠ no viscous roll damping"
+ROLL_UNDAMPED_TIP = ("⚠ no viscous roll damping (Strip options: roll_damping_ratio = 0): only wave radiation "
+                     "damps roll, so the roll RAO near its resonance is far too large")
 
 
 def roll_undamped(result) -> bool:

@@ -76,6 +76,7 @@ class InputPanel:
             v.setColumnWidth(2, 110)
             self.input_tabs.addTab(v, name)
         left.addWidget(self.input_tabs)
+        self._fit_input_tabs()
         self.problem_label = QLabel("")
         self.problem_label.setWordWrap(True)
         self.problem_label.setStyleSheet("color: #b00000;")
@@ -90,7 +91,7 @@ class InputPanel:
         self.offsets_switch.addItem("points per section", "points")
         self.offsets_switch.addItem("stations × waterlines", "grid")
         self.offsets_switch.setToolTip(
-            "the two layouts engine.load_hull reads: one row per point (station, x, y, z), or a grid of "
+            "the two layouts SeaSheet reads from CSV or Excel files: one row per point (station, x, y, z), or a grid of "
             "half-breadths with stations as rows and waterline heights as columns; switching converts the "
             "table (without loss where it can, and says so where it cannot)")
         self.offsets_switch.currentIndexChanged.connect(lambda _i: self.set_offsets_view(self.offsets_switch.currentData()))
@@ -108,9 +109,21 @@ class InputPanel:
         left.addWidget(off_box)
         self.body_plan = BodyPlan()
         left.addWidget(self.body_plan)
-        left.setSizes([200, 36, 300, 264])  # particulars need ~7 rows; the offsets more
+        left.setCollapsible(0, False)  # the tables keep every row in view; the offsets and body plan give way
+        left.setSizes([self.input_tabs.minimumHeight(), 36, 300, 264])
 
         return left
+
+    def _fit_input_tabs(self):
+        """The input tabs tall enough for every row of their tallest table (the Mass tab's 8 rows:
+        a fixed 200 px hid half of kzz's row), so no input row needs scrolling."""
+        need = 0
+        for v in (self.v_part, self.v_mass, self.v_cond, self.v_opt):
+            rows = sum(v.rowHeight(r) if v.rowHeight(r) else v.verticalHeader().defaultSectionSize()
+                       for r in range(v.model().rowCount()))
+            need = max(need, rows + v.horizontalHeader().sizeHint().height() + 2 * v.frameWidth())
+        bar = self.input_tabs.tabBar().sizeHint().height()
+        self.input_tabs.setMinimumHeight(need + bar + 8)  # 8: the tab pane's frame and margins
 
     def _offsets_from_hull(self, n_panels: int = 10):
         if self.hull is None:
@@ -145,6 +158,7 @@ class InputPanel:
 
     def _refresh_geometry(self):
         vals_m, _ = self.m_mass.values()
+        fields = None
         if self.hull is None:
             geo, panels, hydro = {}, None, None
         else:
@@ -155,11 +169,15 @@ class InputPanel:
                 panels = None
             try:
                 hydro = bridge.hydrostatics_of(self.hull)
+                fields = bridge.hydrostatics_fields(self.hull)
             except Exception:  # noqa: BLE001
                 hydro = None
+            if hydro:  # the Hull tab shows G where the Mass tab puts it (the hull's own KG 9.27 stayed there)
+                hydro.update({k: vals_m[k] for k in ("KG", "OG", "LCG", "GM", "GML")
+                              if k in hydro and math.isfinite(vals_m.get(k, math.nan))})
         self.m_part.set_geometry(geo)
         self.m_mass.set_geometry(geo)
-        self.hull_view.set_hull(panels, hydro)
+        self.hull_view.set_hull(panels, hydro, fields)
 
     def _redraw_body_plan(self):
         vals, _ = self.m_part.values()
@@ -250,6 +268,8 @@ class InputPanel:
         self._edit_t0 = time.perf_counter()
         if name in bridge.VERTICAL:
             self._follow_mass(name)
+        if name in bridge.VERTICAL + ("LCG", "*"):
+            self._refresh_geometry()  # before the flags below: they compare with the geometry of this mass set
         _record, problems = self.inputs()
         for m in (self.m_part, self.m_mass, self.m_cond, self.m_opt):
             m.set_problems(problems)
@@ -264,8 +284,6 @@ class InputPanel:
             self.problem_label.setStyleSheet(style)
         if name:
             self._mark_dirty()
-        if name in bridge.VERTICAL + ("LCG", "*"):
-            self._refresh_geometry()
         if name in ("froude", "headings_deg", "*"):
             self._fill_selectors()
         if name in ("d", "*"):
@@ -279,6 +297,8 @@ class InputPanel:
             if not vals:
                 continue
             cur = combo.currentData()
+            if [combo.itemData(i) for i in range(combo.count())] == [float(v) for v in vals]:
+                continue  # the same choices (a new hull keeps the conditions): no refill, no toolbar re-layout
             combo.blockSignals(True)
             combo.clear()
             for v in vals:
@@ -354,6 +374,6 @@ class InputPanel:
         self._on_edited("")
         self._redraw_body_plan()
         self._mark_dirty()
-        self.say("hull synthesised from the particulars (engine.hull_from_particulars): " +
+        self.say("hull synthesised from the particulars: " +
                  "; ".join(getattr(hull, "notes", ())[:2]))
         return hull

@@ -2,12 +2,12 @@
 
 The window is assembled from its pieces, one module each: :mod:`gui.input_panel` (tables, offsets, the
 input record), :mod:`gui.results_area` (plots, comparison, live formulas), :mod:`gui.strip_run` (the
-strip run and its status), :mod:`gui.sections_job` (the Sections tab's job) and
-:mod:`gui.project_actions` (open, save, recent, import, export), :mod:`gui.interop_actions` (meshes in,
-WAMIT and OrcaFlex out). This module builds the actions and
-menus, keeps the settings and closes cleanly. The engine is reached only through :mod:`gui.bridge`.
-Dialogs are injectable (``confirm``, ``ask_path``) so tests never block on a modal window; settings go
-to the QSettings object given.
+strip run and its status), :mod:`gui.sections_job` (the Sections tab's job), :mod:`gui.import_job`
+(import offsets, the file read in a worker), :mod:`gui.project_actions` (open, save, recent, export) and
+:mod:`gui.interop_actions` (meshes in, WAMIT and OrcaFlex out). This module builds the actions and menus,
+keeps the settings and closes cleanly. The engine is reached only through :mod:`gui.bridge`. Dialogs are
+injectable (``confirm``, ``ask_path``) so tests never block on a modal window; settings go to the
+QSettings object given.
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ from PySide6.QtGui import QAction, QKeySequence
 from PySide6.QtWidgets import QMainWindow, QSplitter, QToolBar
 
 from . import bridge
+from .import_job import ImportJob
 from .input_panel import InputPanel
 from .interop_actions import InteropActions
 from .project_actions import ProjectActions, default_ask_path, default_confirm
@@ -29,7 +30,7 @@ from .strip_run import StripRun
 from .widgets import ConventionsDialog
 
 
-class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions, InteropActions, QMainWindow):
+class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, ProjectActions, InteropActions, QMainWindow):
     """The window. ``settings``: a QSettings (tests pass one in a temporary folder)."""
 
     formulas_updated = Signal(float)  # milliseconds from the edit to the redrawn curves
@@ -71,6 +72,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
         self._offsets_timer.timeout.connect(self._offsets_to_hull)
         self._conventions = None
         self._init_sections()
+        self._init_import()
         self._build_ui()
         self._connect_sections()
         self._connect_run()
@@ -156,7 +158,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
             em.addAction(a)
         em.addSeparator()
         a = QAction("Synthesize the hull from the particulars", self)
-        a.setToolTip("a plausible hull whose Cb, Cw and LCF reproduce the particulars (engine.hull_from_particulars), "
+        a.setToolTip("a plausible hull whose Cb, Cw and LCF reproduce the particulars, "
                      "so strip theory can run when only particulars are known")
         a.triggered.connect(lambda _=False: self.hull_from_particulars())
         em.addAction(a)
@@ -174,10 +176,11 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
         self.status.setToolTip(text)
 
     def shutdown_workers(self, timeout_ms: int = 60000) -> bool:
-        """Stop the strip run and the sections job and wait for their threads."""
+        """Stop the strip run, the sections job and an import, and wait for their threads."""
         a = self._run.shutdown(timeout_ms)
         b = self._sec_run.shutdown(timeout_ms)
-        return a and b
+        c = self._imp_run.shutdown(timeout_ms)
+        return a and b and c
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

@@ -22,6 +22,32 @@ STYLES = {"solid": Qt.SolidLine, "dash": Qt.DashLine, "dot": Qt.DotLine, "dashdo
 pg.setConfigOptions(antialias=True, background="w", foreground="k")
 
 
+def link_x_by_value(plots):
+    """Every plot shows the x range of the one last changed (auto-range, pan, zoom), value for value.
+
+    pyqtgraph's ``setXLink`` lines linked views up on screen instead: in a grid, a plot whose view box is
+    a few pixels narrower than the first's (another y-axis width, another column) showed another λ/L
+    range (0.43-1.54 beside 0.43-1.57), and one below a wider axis started 0.1 later."""
+    plots = list(plots)
+    busy = []
+
+    def follow(source, rng):
+        if busy:
+            return
+        busy.append(1)
+        try:
+            for p in plots:
+                if p.getViewBox() is not source and tuple(p.getViewBox().viewRange()[0]) != tuple(rng):
+                    p.getViewBox().setXRange(rng[0], rng[1], padding=0)
+        finally:
+            busy.clear()
+
+    for p in plots[1:]:
+        p.getViewBox().enableAutoRange(x=False)  # the first plot's auto-range sets the x range of all
+    for p in plots:
+        p.getViewBox().sigXRangeChanged.connect(follow)
+
+
 class _LazyPlots:
     """Plots built on first use (drawing, or reading ``plots``/``curves``), so a window only pays for the
     tabs it shows: a pyqtgraph PlotWidget costs about 20 ms to construct. Subclasses fill ``_plots`` and
@@ -86,7 +112,6 @@ class PlotTab(_LazyPlots, QWidget):
         return self._widgets
 
     def _build(self):
-        first = None
         for n, spec in enumerate(self.specs):
             w = pg.PlotWidget()
             w.setMinimumSize(160, 120)
@@ -102,14 +127,11 @@ class PlotTab(_LazyPlots, QWidget):
             line.setVisible(False)
             p.addItem(line, ignoreBounds=True)
             self._lines.append(line)
-            if first is None:
-                first = p
-            else:
-                p.setXLink(first)
             self._plots[spec.key] = p
             self._widgets[spec.key] = w
             w.scene().sigMouseMoved.connect(lambda pos, p=p: self._mouse_moved(p, pos))
             self._grid.addWidget(w, n // self._columns, n % self._columns)
+        link_x_by_value(self._plots.values())
 
     # ---------------------------------------------------------------- data
     def set_axes(self, xlabel: str, xunit: str, ylabels: dict[str, tuple[str, str]]):
@@ -144,15 +166,31 @@ class PlotTab(_LazyPlots, QWidget):
                 vb.updateAutoRange()
             vb.updateMatrix()  # the view transform too (else applied in the paint, asking for another)
 
-    def set_note(self, key: str, note: str):
+    def set_zero(self, key: str, zero: bool):
+        """``zero``: every curve drawn is exactly 0 (by symmetry): the y-axis spans ±1 of the plot's unit
+        instead of whatever range the last non-zero curves left; otherwise the y-axis auto-ranges again."""
+        zeros = self.__dict__.setdefault("_zero", set())
+        vb = self.plots[key].getViewBox()
+        if zero:
+            zeros.add(key)
+            if tuple(vb.viewRange()[1]) != (-1.0, 1.0):
+                vb.setYRange(-1.0, 1.0, padding=0)
+        elif key in zeros:
+            zeros.discard(key)
+            vb.enableAutoRange(y=True)
+
+    def set_note(self, key: str, note: str, tip: str = ""):
+        """A short note after the plot's title (a title wider than its plot is cut), and the whole
+        explanation ``tip`` (default: the note) in the plot's tooltip."""
         notes = self.__dict__.setdefault("_notes", {})
-        if notes.get(key) == note:
+        if notes.get(key) == note and self.widgets[key].toolTip() == (tip or note):
             return
         notes[key] = note
         spec = next(s for s in self.specs if s.key == key)
         color = "#b45309" if note.startswith("⚠") else "#888"  # a warning stands out from a plain note
         title = spec.title if not note else f"{spec.title} <span style='color:{color}'>({note})</span>"
         self.plots[key].setTitle(title, size="9pt")
+        self.widgets[key].setToolTip(tip or note)
 
     def data(self, key: str, label: str):
         return self._data.get((key, label))
@@ -297,7 +335,6 @@ class SectionsTab(_LazyPlots, QWidget):
 
     def _build(self):
         """The six plots, x-linked (built on first use, see _LazyPlots)."""
-        first = None
         for n, (key, _a, _b, kind, unit) in enumerate(self.KEYS):
             w = pg.PlotWidget()
             p = w.getPlotItem()
@@ -306,12 +343,9 @@ class SectionsTab(_LazyPlots, QWidget):
             p.setLabel("bottom", "x (forward from midship)", units="m")
             p.setLabel("left", unit)
             self._curves[key] = p.plot([], [], pen=pg.mkPen(COLORS[0], width=2), symbol="o", symbolSize=3)
-            if first is None:
-                first = p
-            else:
-                p.setXLink(first)
             self._plots[key] = p
             self._grid.addWidget(w, n // 3, n % 3)
+        link_x_by_value(self._plots.values())
 
     def lam(self) -> float:
         return float(self.wavelength.currentData())

@@ -45,11 +45,18 @@ class ResultsArea:
         self.compare_label = QLabel("Formula vs strip at this condition")
         self.compare_label.setWordWrap(True)  # a long title wraps instead of setting the window's width
         self.compare_label.setSizePolicy(QSizePolicy.Ignored, QSizePolicy.Preferred)
+        self.compare_label.setToolTip("R_AW: the formula side's added resistance is Liu & Papanikolaou (2020), the "
+                                      "strip side's the EXACT method with the ship free to move (not held fixed)")
         cl.addWidget(self.compare_label)
         self.compare = CompareTable()
+        # the header and all 4 rows in view (at 1280 × 720 the table showed 2 and a scroll bar)
+        t = self.compare
+        t.setMinimumHeight(t.horizontalHeader().sizeHint().height() + 2 * t.frameWidth()
+                           + sum(t.verticalHeader().sectionSize(r) for r in range(t.rowCount())))
         cl.addWidget(self.compare)
         right.addWidget(cmp_box)
-        right.setSizes([720, 130])  # the comparison table: header and 4 rows
+        right.setCollapsible(1, False)
+        right.setSizes([720, 130])
         return right
 
     def _build_view_toolbar(self):
@@ -268,16 +275,23 @@ class ResultsArea:
                         else:
                             y = None
                     tab.set_series(spec.key, s.label, x, y)
-                notes = []
+                notes, tips = [], []  # short notes for the title, their explanations for the tooltip
                 if any(s.side == curves.FORM for s in spec.series) and not has_f:
                     notes.append("formula: not available yet" if self.formula is None else "formula: n/a")
+                    tips.append("formula: the closed-form side gives no curve for this quantity" if self.formula
+                                is not None else "formula: waiting for valid inputs")
                 if any(s.side == curves.STRIP for s in spec.series) and not has_s:
                     notes.append(self._strip_note())
+                    tips.append(notes[-1])
                 elif has_s and zero_s:
-                    notes.append("strip: 0 by symmetry (head or following seas on a port-starboard symmetric hull)")
+                    notes.append("strip: 0 by symmetry")
+                    tips.append("strip: exactly 0 by symmetry in head or following seas on a port-starboard "
+                                "symmetric hull")
                 if spec.key == "roll" and has_s and not zero_s and bridge.roll_undamped(self.strip):
                     notes.insert(0, bridge.ROLL_UNDAMPED_SHORT)
-                tab.set_note(spec.key, "; ".join(notes))
+                    tips.insert(0, bridge.ROLL_UNDAMPED_TIP)
+                tab.set_note(spec.key, "; ".join(notes), "\n".join(tips))
+                tab.set_zero(spec.key, has_s and zero_s and not has_f)
             tab.set_axes(xlab, xunit, ylabels)
             tab.settle()
 
@@ -342,9 +356,12 @@ class ResultsArea:
                     table[col] = (curves.at_points(grid, np.abs(np.asarray(side[q]).reshape(-1)), curves.CHECK_POINTS),
                                   table[col][1])
         self.compare.set_values(table)
-        src = ("engine.compare of this run" if cmp is not None else "formula only: run strip (F5) for the deviations")
-        self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: (formula − strip)/|strip| "
-                                   f"({src}; values in the tooltips; R_AW: Liu 2020 vs strip EXACT free)")
+        if cmp is not None:
+            self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: deviation (formula − strip)/|strip| "
+                                       "of this run (both values in each cell's tooltip)")
+        else:
+            self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: formula values only; "
+                                       "run strip (▶ Run strip, F5) for the deviations")
 
     def export_plots(self, folder, ext: str = ".png") -> list[Path]:
         tab = self.plot_tabs.currentWidget()

@@ -9,6 +9,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+from PySide6.QtCore import QTimer
 from PySide6.QtWidgets import QLabel, QProgressBar, QPushButton, QSizePolicy
 
 from . import bridge
@@ -35,6 +36,7 @@ class StripRun:
         self.progress.setRange(0, 1000)
         self.progress.setMinimumWidth(420)
         self.progress.setFormat("strip: idle")
+        self.progress.setValue(0)  # a bar never set (value −1) shows no text at all
         self.progress.setTextVisible(True)
         self.cancel_button = QPushButton("Cancel")
         self.cancel_button.setEnabled(False)
@@ -94,7 +96,7 @@ class StripRun:
             self.say_run("strip: no hull geometry (the hull module is not available yet)")
             return False
         if not bridge.strip_available():
-            self.say_run("strip: engine.iter_strip is not available yet")
+            self.say_run("strip: not available in this installation")
             return False
         cond, opts = record.conditions, record.options
         try:
@@ -114,7 +116,8 @@ class StripRun:
         self._run_hull = hull
         self._run_t0 = time.perf_counter()
         self._meter.start()
-        self._run.start(self.strip_jobs(hull, cond, opts, max(1, n_parts)))
+        # the worker waits while this thread draws each part (gui.worker: wait_for_draw)
+        self._run.start(self.strip_jobs(hull, cond, opts, max(1, n_parts)), wait_for_draw=True)
         self.actions["run"].setEnabled(False)
         self.actions["cancel"].setEnabled(True)
         self.cancel_button.setEnabled(True)
@@ -142,6 +145,9 @@ class StripRun:
         self.strip_conditions = self._run_cond
         self.redraw()
         self.strip_updated.emit()
+        # the run goes on once the event loop has painted this part (a 0 ms timer fires after the paint
+        # events the redraw posted)
+        QTimer.singleShot(0, self._run.drawn)
 
     def _on_run_finished(self, results):
         drawn = len(results) == len(self._new_parts)  # every part already arrived (and was drawn)

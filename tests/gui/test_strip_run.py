@@ -66,8 +66,11 @@ def test_small_strip_run_signals_in_order(make_window, qtbot, cell, small):
     # the comparison table now has strip values and deviations at the check points it covers
     fv, sv, dv = w.compare.cells[(2, 0)]  # λ/L 1.0, A33
     assert sv == pytest.approx(float(y[1]), rel=1e-12) and dv == pytest.approx((fv - sv) / abs(sv), rel=1e-12)
-    assert np.isfinite(w.last_run_block_ms) and w.last_run_block_ms < 1000.0  # hang guard; target 100 ms in benchmarks/gui.md
+    # the meter ran (a hang guard, not a speed test: 1 s failed twice at a load average of 10 on 2 cores, the
+    # first run of a process loading numba's cache; the 100 ms target and its figures: benchmarks/gui.md)
+    assert np.isfinite(w.last_run_block_ms) and w.last_run_block_ms < 10000.0
     assert "finished" in w.run_status.text()
+    assert "of this run" in w.compare_label.text() and "engine." not in w.compare_label.text()
     # a tab not drawn yet is built and drawn when shown: the heave RAO magnitude of the run
     assert not w.tabs["Motions"].built
     w.plot_tabs.setCurrentWidget(w.tabs["Motions"])
@@ -291,3 +294,76 @@ def test_status_is_for_the_user_and_follows_a_new_hull(make_window, qtbot, small
     assert "GUI block" not in w.progress.format() and "ms" not in w.progress.format()
     w.load_example("box")
     assert "finished" not in w.run_status.text() and "new hull" in w.run_status.text()
+
+
+def test_the_next_part_waits_until_the_gui_thread_has_drawn_this_one(make_window, qtbot, monkeypatch):
+    # issue 12 item 8: the GUI thread drew each part of an S-175 run while the worker already solved the next
+    # one (both cores, the GIL): the event loop stood still for 130-450 ms. Now the worker waits for the
+    # drawing; the redraw here takes 0.2 s, so a next part that did not wait would start before it ends
+    w = make_window()
+    monkeypatch.setattr(bridge, "strip_available", lambda: True)
+    drawn, seen = threading.Event(), []
+    real_redraw = w.redraw
+
+    def slow_redraw(*a, **kw):
+        if not w._new_parts:  # the "running" notes at the start
+            return real_redraw(*a, **kw)
+        time.sleep(0.2)  # a part arrived (a stand-in result: nothing to plot)
+        drawn.set()
+
+    def part(k):
+        def job():
+            seen.append((k, drawn.is_set()))
+            yield engine.Progress(0, 1, "fake")
+            return f"part {k}"
+        return job
+
+    monkeypatch.setattr(w, "redraw", slow_redraw)
+    monkeypatch.setattr(w, "strip_jobs", lambda *a: [part(0), part(1)])
+    monkeypatch.setattr(bridge, "combine_strip", lambda parts: parts[-1] if parts else None)
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=10000):
+        assert w.run_strip()
+    w.strip = w.strip_parts = None  # the stand-ins are not results
+    assert seen == [(0, False), (1, True)]
+
+
+def test_a_run_that_waits_for_drawing_never_stalls_without_it(qtbot, monkeypatch):
+    # a wait_for_draw run whose parts nobody draws goes on after gui.worker.DRAW_WAIT_S per part
+    from seasheet.gui import worker
+
+    monkeypatch.setattr(worker, "DRAW_WAIT_S", 0.05)
+    ctrl = RunController()
+    order = record(ctrl)
+    with qtbot.waitSignal(ctrl.stopped, timeout=10000):
+        ctrl.start([slow_job(n=2, dt=0.001)] * 3, wait_for_draw=True)
+    assert [o for o in order if o[0] in ("partial", "finished")] == [("partial", 0), ("partial", 1), ("partial", 2),
+                                                                     ("finished", 3)]
+
+
+@needs_strip
+@pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()
+def test_head_seas_motions_tab_at_1280_by_720_titles_whole_and_x_axes_aligned(make_window, qtbot, cell, small):
+    # issue 12 item 2 and 7, seen in the S-175 screenshot under Xvfb: the "0 by symmetry" note cut the titles
+    # ("sway RAO (strip: 0 by symmetry (head or followi"), and the plots below a narrower y-axis showed another
+    # λ/L range (pyqtgraph lines linked x-axes up on screen); at 1280 × 720 every title fits its plot, its
+    # explanation is in the plot's tooltip, and every plot of the tab shows the same x range
+    w = make_window(parts=1)
+    w.show()
+    w.resize(1280, 720)
+    small(w)
+    cell(w.m_cond, "headings_deg", "180")
+    w.plot_tabs.setCurrentWidget(w.tabs["Motions"])
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    qtbot.wait(200)
+    tab = w.tabs["Motions"]
+    assert "symmetric hull" in tab.widgets["sway"].toolTip()
+    # a curve that is exactly 0 is drawn on ±1 of its unit, not on the range the 135° curves left
+    assert all(tuple(tab.plots[k].vb.viewRange()[1]) == (-1.0, 1.0) for k in ("sway", "roll", "yaw"))
+    assert tuple(tab.plots["heave"].vb.viewRange()[1]) != (-1.0, 1.0)
+    ranges = set()
+    for key, p in tab.plots.items():
+        title = p.titleLabel.item.boundingRect().width()
+        assert title <= p.vb.width() + p.getAxis("left").width(), (key, p.titleLabel.text)
+        ranges.add(tuple(round(v, 9) for v in p.vb.viewRange()[0]))
+    assert len(ranges) == 1, ranges

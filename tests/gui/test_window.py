@@ -271,7 +271,7 @@ def test_missing_strip_shows_not_available(window, monkeypatch):
     monkeypatch.setattr(bridge, "strip_available", lambda: False)
     window.redraw()
     assert "not available yet" in window.tabs["Coefficients"].plots["A33"].titleLabel.text
-    assert window.run_strip() is False and "not available yet" in window.run_status.text()
+    assert window.run_strip() is False and "not available in this installation" in window.run_status.text()
 
 
 def test_compare_table_colours_formula_only_until_strip(window):
@@ -478,3 +478,73 @@ def test_window_fits_1280_by_720(make_window, qtbot):
     assert bar.bottom() < w.height() and bar.right() < w.width()
     table = w.compare.mapTo(w, w.compare.rect().bottomRight())
     assert table.x() <= w.width() and table.y() <= w.height()
+    # and every row of the comparison table is in view (it showed 2 of its 4 rows and a scroll bar)
+    port = w.compare.viewport().rect()
+    for row in range(w.compare.rowCount()):
+        assert port.contains(w.compare.visualItemRect(w.compare.item(row, 0))), row
+
+
+@pytest.mark.qt_log_ignore("does not support propagateSizeHints")  # the offscreen platform, on show()
+@pytest.mark.parametrize("size", [None, (1280, 720), (1500, 920)])
+def test_every_input_row_is_in_view(make_window, qtbot, size):
+    # issue 12 item 7: the Mass tab's kzz row was half hidden under the table's bottom edge (the tables got a
+    # fixed 200 px); at the window's first size (None: the size it picks for the screen), at 1280 × 720 and at
+    # 1500 × 920, the last row of every input table lies inside its viewport, with no scroll bar needed
+    w = make_window()
+    w.show()
+    if size is not None:
+        w.resize(*size)
+        qtbot.waitUntil(lambda: (w.width(), w.height()) == size, timeout=5000)
+    qtbot.wait(100)  # the splitter and the tabs follow the size through the event loop
+    for k, v in enumerate((w.v_part, w.v_mass, w.v_cond, w.v_opt)):
+        w.input_tabs.setCurrentIndex(k)
+        qtbot.wait(20)
+        m = v.model()
+        port = v.viewport().rect()
+        for row in range(m.rowCount()):
+            for col in range(m.columnCount()):
+                r = v.visualRect(m.index(row, col))
+                assert port.contains(r), (m.names()[row], col, r, port)
+        assert not v.verticalScrollBar().isVisible() and not v.horizontalScrollBar().isVisible()
+
+
+def test_what_the_window_says_names_no_engine_function(window):
+    # issue 12 item 7: a new user read "engine.compare of this run", "(engine.hull_from_particulars)" and
+    # "the two layouts engine.load_hull reads": every label, action, tooltip and status the window shows
+    # speaks of the ship, not of the Python API (the Conventions dialog documents the API on purpose)
+    from PySide6.QtGui import QAction
+    from PySide6.QtWidgets import QComboBox, QLabel
+
+    window.hull_from_particulars()
+    texts = [window.status.toolTip(), window.run_status.toolTip(), window.compare_label.text()]
+    for w in window.findChildren(QLabel) + window.findChildren(QComboBox):
+        texts += [w.toolTip()] + ([w.text()] if isinstance(w, QLabel) else [])
+    for a in window.findChildren(QAction):
+        texts += [a.text(), a.toolTip()]
+    assert len(texts) > 40
+    assert [t for t in texts if "engine." in t] == []
+
+
+def test_hull_tab_hydrostatics_show_units_and_say_what_each_is(window):
+    # issue 12 item 7: the Hull tab listed "volume 0.0262", "lcb", "i_t" without units or meaning
+    t = window.hull_view.table
+    rows = {t.item(r, 0).text(): r for r in range(t.rowCount())}
+    assert t.item(rows["volume"], 2).text() == "m³" and "volume" in t.item(rows["volume"], 0).toolTip().lower()
+    assert t.item(rows["i_t"], 2).text() == "m⁴" and t.item(rows["lcb"], 0).toolTip().endswith("+ forward")
+    assert t.item(rows["Cb"], 2).text() == ""  # a coefficient has no unit (engine.field_info's "-")
+
+
+def test_kg_edit_on_the_s175_reaches_the_warning_line_and_the_hull_tab(window, cell, s175_path):
+    # issue 12 item 3, seen in the Xvfb screenshot of the Mass tab: after KG 9.55 on the imported S-175 the
+    # geometry column agreed (✓) while the line below still said "differs from the geometry …: OG, GM"
+    # (flagged against the old KG), the Hull tab still listed KG 9.27049, and the progress bar showed no text
+    window.import_offsets(s175_path)
+    assert cell(window.m_mass, "KG", "9.55")  # source: shared/data/README.md, KG 9.55 m
+    vals, _ = window.m_mass.values()
+    assert window.m_mass.flagged() == [] and "differs" not in window.problem_label.text()
+    t = window.hull_view.table
+    hull_tab = {t.item(r, 0).text(): float(t.item(r, 1).text()) for r in range(t.rowCount())}
+    for k in ("KG", "OG", "GM", "GML"):
+        assert hull_tab[k] == pytest.approx(vals[k], rel=1e-5), k
+    assert hull_tab["KG"] == pytest.approx(9.55)
+    assert window.progress.text() == "strip: idle"

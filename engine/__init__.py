@@ -64,6 +64,10 @@ _EXPORTS = {
     "write_excel": ".report",
     "write_json": ".report",
     "write_csv": ".report",
+    # viscous roll damping (docs/roll.md)
+    "BilgeKeels": ".hull",
+    "roll_damping": ".roll",
+    "RollDamping": ".roll",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

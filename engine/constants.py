@@ -17,6 +17,9 @@ RHO_FRESH = 1000.0
 RHO = RHO_SEA
 """Default density, kg/m³."""
 
+NU = 1.14e-6
+"""Kinematic viscosity of water, m²/s (the value of Ikeda's roll-damping programs; engine/roll)."""
+
 
 def resolve(rho=None, g=None):
     """Return ``(rho, g)`` with ``None`` replaced by the defaults above.

@@ -301,6 +301,17 @@ class StripOptions:
         Hull ends: ``'include'`` adds end-wall and transom terms where an end is immersed;
         ``'closed'`` also closes symmetric hulls with zero-area ends; ``'seed'`` gives seed 001's
         closed-end sums exactly (docs/strip.md, "Ends").
+    roll_damping : {'none', 'ikeda', 'simplified'} or float, default 'none'
+        Viscous roll damping (docs/roll.md): ``'ikeda'`` Ikeda's components from the hull's sections and
+        bilge keels, ``'simplified'`` the simplified Ikeda method from the particulars, both added to the
+        strip's own wave damping; a number is a fraction of critical (as ``roll_damping_ratio``, which it
+        sets). The user-facing runs (GUI, CLI, report) default to ``'ikeda'``.
+    roll_amplitude_deg : float, default 10.0
+        Roll amplitude the viscous damping is linearised at, deg, in (0, 90) (the starting amplitude when
+        ``wave_amplitude_m`` > 0).
+    wave_amplitude_m : float, default 0.0
+        Regular-wave amplitude, m: > 0 iterates each condition's roll amplitude to consistency with its
+        RAO in waves of this amplitude; 0 linearises at ``roll_amplitude_deg``.
 
     Raises
     ------
@@ -316,6 +327,9 @@ class StripOptions:
     roll_damping_ratio: float = _f("-", "Linear viscous roll damping as a fraction of critical (0: off)", 0.0)
     end_terms: str = _f("-", "Hull ends: 'include' end walls and transom terms where an end is immersed; "
                         "'closed' also closes symmetric zero-area-ended hulls; 'seed': seed 001's sums", "include")
+    roll_damping: str = _f("-", "Viscous roll damping: 'none', 'ikeda', 'simplified' or a fraction of critical", "none")
+    roll_amplitude_deg: float = _f("deg", "Roll amplitude the viscous roll damping is linearised at", 10.0)
+    wave_amplitude_m: float = _f("m", "Wave amplitude for the roll-damping iteration (0: at roll_amplitude_deg)", 0.0)
 
     def __post_init__(self):
         p = Problems()
@@ -332,6 +346,9 @@ class StripOptions:
         r = self.roll_damping_ratio
         if not (isinstance(r, (int, float)) and math.isfinite(r) and 0.0 <= r < 1.0):
             p.add("roll_damping_ratio", r, "a fraction of critical damping in [0, 1)")
+        from .roll.options import check_options
+
+        check_options(self, p)  # roll_damping, roll_amplitude_deg, wave_amplitude_m (engine/roll/options.py)
         p.raise_if_any()
 
 

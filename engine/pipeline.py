@@ -29,7 +29,7 @@ from .errors import Cancelled, InputError
 from .model import Conditions, Progress, StripOptions
 from .results import ConditionGrid, StripResult
 from .strip import exciting, radiation, restoring, to_g
-from .strip.motions import ROLL_UNDAMPED_NOTE, mass_matrix, roll_damping, roll_undamped, solve_motions, system_matrix
+from .strip.motions import mass_matrix, roll_damping, solve_motions, system_matrix
 from .strip.sections import EndWalls, SectionData, end_walls, section_data
 
 # DOFs that carry n1 in the Froude-Krylov force: surge, the z·n1 part of pitch, the −y·n1 part of yaw (68)
@@ -221,8 +221,9 @@ def _plan_notes(hull, options, respaced, walls, include, closed, headings_deg=()
     elif closed:
         notes.append("the strip sections do not close the body (their n_x ds dx do not integrate to zero): the "
                      "Froude-Krylov n1 terms are those of the closed body (docs/strip.md, Ends)")
-    if roll_undamped(options.roll_damping_ratio, headings_deg):
-        notes.append(ROLL_UNDAMPED_NOTE)
+    from .roll.strip import plan_notes as roll_notes  # issue 15: the undamped warning or the viscous model used
+
+    notes += roll_notes(options, headings_deg)
     return tuple(notes)
 
 
@@ -341,6 +342,7 @@ class Synthesis:
     rao_o: dict  # {method: (n_c, 6)} displacements of O, (90)
     failed: np.ndarray  # (n_c,) bool: every failed condition
     failures: tuple  # ((i_speed, i_heading, i_wavelength), reason) of every failed condition, in index order
+    roll: Any = None  # the viscous roll damping used (engine/roll/strip.py RollLinearisation), or None
 
 
 def synthesise(plan: StripPlan, sections: SectionSolutions) -> Synthesis:
@@ -374,6 +376,9 @@ def synthesise(plan: StripPlan, sections: SectionSolutions) -> Synthesis:
     C_g = restoring.restoring_about_g(rho, g, hs.volume, aw, lcf, lx, part.GM, part.GML)
     mass = rho * hs.volume
     M = mass_matrix(mass, part.kxx, part.kyy, part.kzz)
+    from .roll.strip import apply as viscous_roll  # issue 15: viscous roll damping (docs/roll.md)
+
+    b_g, roll = viscous_roll(plan, a_g, b_g, C_g, M, FK, SC, R)
     if options.roll_damping_ratio > 0:
         b_g = b_g.copy()
         b_g[:, 3, 3] += roll_damping(options.roll_damping_ratio, a_g[:, 3, 3], M[3, 3], C_g[3, 3])
@@ -399,7 +404,7 @@ def synthesise(plan: StripPlan, sections: SectionSolutions) -> Synthesis:
     failures.sort(key=lambda f: f[0])
     return Synthesis(added_mass_o=a_o, damping_o=b_o, added_mass=a_g, damping=b_g, transfer=R, restoring=C_g,
                      mass=mass, mass_matrix=M, system=A, fk_o=FK, fk_ends_o=FK_ends, exciting_o=E_o,
-                     exciting_g=E_g, rao_g=X_g, rao_o=X_o, failed=failed, failures=tuple(failures))
+                     exciting_g=E_g, rao_g=X_g, rao_o=X_o, failed=failed, failures=tuple(failures), roll=roll)
 
 
 # --------------------------------------------------------------------------------------------------
@@ -444,10 +449,11 @@ def assemble(plan: StripPlan, sections: SectionSolutions, synthesis: Synthesis) 
                   rao_o=stack(syn.rao_o), kochin=sections.kochin, kochin7=sections.kochin7,
                   kochin7_nsm=sections.kochin7_nsm, failed=syn.failed)
     notes = plan.notes + ((SYMMETRY_NOTE,) if zero_by_symmetry(arrays, plan.beta, syn.failed) else ())
+    notes += () if syn.roll is None else syn.roll.notes  # the roll-damping iteration's misses (issue 15)
     scalars = dict(rho=plan.rho, B=float(plan.particulars.B), mass=syn.mass, volume=float(hs.volume),
                    waterplane_area=float(hs.waterplane_area), section_x=plan.sec.x)
     return StripResult(plan.grid, arrays, syn.restoring, scalars, particulars=plan.particulars,
-                       options=plan.options, notes=notes, failures=syn.failures)
+                       options=plan.options, notes=notes, failures=syn.failures, roll_damping=syn.roll)
 
 
 # --------------------------------------------------------------------------------------------------

@@ -131,13 +131,15 @@ class StripResult:
         The hull's particulars and the run's engine.StripOptions.
     notes, failures
         Complete at construction: what the run assumed, and (index tuple, reason) of conditions left NaN.
+    roll_damping : RollLinearisation, optional
+        The viscous roll damping used (engine/roll/strip.py), or None.
     """
 
     labels = LABELS
     dof_names = DOF
 
     def __init__(self, grid: ConditionGrid, arrays: dict, restoring, constants: dict, *, particulars=None,
-                 options=None, notes=(), failures=()):
+                 options=None, notes=(), failures=(), roll_damping=None):
         missing = set(_ARRAYS) - set(arrays)
         if missing:
             raise InputError.single("arrays", sorted(missing), "every per-condition array of a StripResult")
@@ -158,6 +160,9 @@ class StripResult:
         self.options = options
         """The engine.StripOptions of the run (end_terms says how immersed ends were treated)."""
         self._notes = tuple(notes)
+        self.roll_damping = roll_damping
+        """The viscous roll damping the run used (engine/roll/strip.py RollLinearisation: components, the roll
+        amplitude each condition was linearised at, convergence), or None without one (docs/roll.md)."""
         self._failures = tuple(sorted((tuple(int(v) for v in i), str(r)) for i, r in failures))
         self._kochin_inputs = None
         self._parts = ()  # the runs a concat_results joined: their steady forces are joined, not recomputed

@@ -12,11 +12,12 @@ from ..errors import InputError
 from .analytic import BoxShape, WigleyShape
 from .hull import Hull
 from .hydrostatics import Hydrostatics
+from .keels import BilgeKeels
 from .particulars import hull_from_particulars
 from .project import Project, load_project, save_project
 
 __all__ = ["Hull", "Hydrostatics", "Project", "wigley_hull", "box_hull", "example_hull", "example_hulls",
-           "load_hull", "load_project", "save_project", "hull_from_particulars"]
+           "load_hull", "load_project", "save_project", "hull_from_particulars", "BilgeKeels"]
 
 
 def wigley_hull(L, B, d, c2=0.2, alpha=1.0, n_sections=60, KG=None, LCG=0.0, kxx=None, kyy=None,

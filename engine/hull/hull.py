@@ -72,6 +72,8 @@ class Hull:
         Station spacing along the length (``'cosine'``: finer at the ends).
     notes : iterable of str, default ()
         Notes to keep with the hull, before the ones it adds itself.
+    bilge_keels : engine.BilgeKeels, optional
+        A pair of bilge keels (read by the roll damping only; :meth:`with_bilge_keels`).
 
     Raises
     ------
@@ -95,7 +97,7 @@ class Hull:
     """
 
     def __init__(self, shape, *, name="hull", rho=None, KG=None, OG=None, GM=None, LCG=None, kxx=None,
-                 kyy=None, kzz=None, n_sections=60, section_spacing="uniform", notes=()):
+                 kyy=None, kzz=None, n_sections=60, section_spacing="uniform", notes=(), bilge_keels=None):
         p = Problems()
         if rho is None:
             rho = constants.RHO
@@ -143,6 +145,7 @@ class Hull:
         # a likely reversed hull first: it changes how every other note and result reads
         self._notes = tuple(sorted(every, key=lambda n: not n.startswith(REVERSED_NOTE_START)))
         self._panel_sets = {}  # (n_panels, spacing) -> PanelSet: one per discretisation (module note)
+        self._bilge_keels = None if bilge_keels is None else self._checked_keels(bilge_keels)
 
     @classmethod
     def from_offsets(cls, sections=None, *, grid=None, draft=None, L=None, x_positive="forward",
@@ -307,6 +310,45 @@ class Hull:
         """
         return self._copy(n_sections=n, section_spacing=spacing)
 
+    @property
+    def bilge_keels(self):
+        """The pair of :class:`engine.BilgeKeels`, or None (a naked hull); read by the roll damping only."""
+        return self._bilge_keels
+
+    def _checked_keels(self, keels):
+        from .keels import BilgeKeels
+
+        if not isinstance(keels, BilgeKeels):
+            from ..errors import InputError
+
+            raise InputError.single("bilge_keels", type(keels).__name__, "an engine.BilgeKeels or None")
+        g = self._geo
+        return keels.check_on(self._shape.x_aft, self._shape.x_fwd, g["B"], g["d"])
+
+    def with_bilge_keels(self, keels) -> Hull:
+        """The same hull with a pair of bilge keels (``None``: without).
+
+        Parameters
+        ----------
+        keels : engine.BilgeKeels or None
+            Length of one keel, breadth and middle from midship (m).
+
+        Returns
+        -------
+        Hull
+            A new hull sharing this one's geometry, mass properties and panels.
+
+        Raises
+        ------
+        engine.InputError
+            Keels reaching beyond the hull's ends, or a breadth not below min(B/2, d), naming the field.
+        """
+        import copy
+
+        h = copy.copy(self)
+        h._bilge_keels = None if keels is None else self._checked_keels(keels)
+        return h
+
     def with_mass(self, **mass) -> Hull:
         """The same hull with other mass properties or density.
 
@@ -341,7 +383,7 @@ class Hull:
         given = set(kw) if _given is None else _given
         base = {"name": self._name, "rho": self._rho, "KG": m["KG"], "LCG": m["LCG"], "kxx": m["kxx"],
                 "kyy": m["kyy"], "kzz": m["kzz"], "n_sections": self._n_sections,
-                "section_spacing": self._section_spacing,
+                "section_spacing": self._section_spacing, "bilge_keels": self._bilge_keels,
                 "notes": [n for n in self._notes if not any(n.startswith(f"{k} not given") for k in given)
                           and not (n.startswith("GM not given") and given & {"KG", "OG", "GM"})
                           and not n.startswith(_DESIGN_PREFIXES)]}  # design notes: recomputed
@@ -368,9 +410,12 @@ class Hull:
             ``LCG``, ``kxx``, ``kyy``, ``kzz`` in m), ``n_sections`` and ``section_spacing``.
         """
         m = self._mass_props
-        return {"name": self._name, "shape": self._shape.to_dict(), "rho": self._rho,
-                "mass": {k: m[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz")},
-                "n_sections": self._n_sections, "section_spacing": self._section_spacing}
+        out = {"name": self._name, "shape": self._shape.to_dict(), "rho": self._rho,
+               "mass": {k: m[k] for k in ("KG", "LCG", "kxx", "kyy", "kzz")},
+               "n_sections": self._n_sections, "section_spacing": self._section_spacing}
+        if self._bilge_keels is not None:  # only when present: a naked hull's entry is as before
+            out["bilge_keels"] = self._bilge_keels.to_dict()
+        return out
 
     def __repr__(self) -> str:
         g = self._geo

@@ -5,7 +5,8 @@ Layout (schema 1)::
     {"format": "seasheet-project", "schema_version": 1, "saved_by": "seasheet 0.1.0",
      "name": "...", "notes": "...",
      "hull": {"name", "shape": {"kind": "wigley" | "box" | "offsets" | "particulars", ...},
-              "rho", "mass": {"KG", "LCG", "kxx", "kyy", "kzz"}, "n_sections", "section_spacing"},
+              "rho", "mass": {"KG", "LCG", "kxx", "kyy", "kzz"}, "n_sections", "section_spacing",
+              "bilge_keels": {"length", "breadth", "x_center"} (optional)},
      "conditions": {"froude": [...], "headings_deg": [...], "wavelength_ratios": [...]},
      "options": {StripOptions fields}}
 
@@ -264,5 +265,12 @@ def hull_from_dict(h: dict):
     mass = _get(h, "mass", dict, "hull.")
     kw = {k: _get(mass, k, float, "hull.mass.") for k in ("KG", "LCG", "kxx", "kyy", "kzz")}
     n = h.get("n_sections", 40)
+    keels = None
+    if h.get("bilge_keels") is not None:  # optional (issue 15): files without it load as before
+        from .keels import BilgeKeels
+
+        bk = _get(h, "bilge_keels", dict, "hull.")
+        _only(bk, BilgeKeels, "hull.bilge_keels")
+        keels = BilgeKeels(**{k: _get(bk, k, float, "hull.bilge_keels.") for k in bk})
     return Hull(shape, name=str(h.get("name", "hull")), rho=_get(h, "rho", float, "hull."),
-                n_sections=n, section_spacing=h.get("section_spacing", "uniform"), **kw)
+                n_sections=n, section_spacing=h.get("section_spacing", "uniform"), bilge_keels=keels, **kw)

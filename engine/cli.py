@@ -122,8 +122,14 @@ def _run_parser(sub) -> None:
     m.add_argument("--sections", type=int, metavar="N", help="number of section intervals along the length "
                    "(even; default: the hull's, 60 for the modified Wigley)")
     m.add_argument("--panels", type=int, metavar="N", help="panels per half section (default: the project's, else 30)")
-    m.add_argument("--roll-damping", type=float, metavar="ZETA", help="linear viscous roll damping as a fraction "
-                   "of critical, dimensionless (default 0: off, as seed 001)")
+    m.add_argument("--roll-damping", metavar="MODEL", help="viscous roll damping: 'ikeda' (the default here), "
+                   "'simplified', 'none', or a fraction of critical (a number); docs/roll.md")
+    m.add_argument("--roll-amplitude", type=float, metavar="DEG", help="roll amplitude the viscous damping is "
+                   "linearised at, deg (default 10)")
+    m.add_argument("--wave-amplitude", type=float, metavar="M", help="iterate the roll damping to regular waves "
+                   "of this amplitude, m (default: at the fixed roll amplitude)")
+    m.add_argument("--bilge-keels", metavar="L,B[,X]", help="a pair of bilge keels: one keel's length, its breadth "
+                   "and its middle from midship (+ forward), m")
     m.add_argument("--extrapolation", choices=("seed", "hold"), default="seed",
                    help="the formula corrections outside their fitted ranges (2π/(KL) and λ/L from 0.5 to 1.5): "
                         "'seed' evaluates them as printed (default), 'hold' holds each at the nearer range end, "
@@ -335,15 +341,61 @@ def _options(args, project_opts):
     import dataclasses
 
     from seasheet import engine
+    from seasheet.engine.roll.options import USER_DEFAULT
 
     opts = project_opts or engine.StripOptions()
     changes = {}
     if args.panels is not None:
         changes["n_panels"] = args.panels
-    if args.roll_damping is not None:
-        changes["roll_damping_ratio"] = args.roll_damping
-    with _as_options(args, {"n_panels": ("--panels", "panels"), "roll_damping_ratio": ("--roll-damping", "roll_damping")}):
+    rd = args.roll_damping
+    try:
+        ratio = None if rd is None else float(rd)
+    except ValueError:
+        ratio = None
+    if ratio is not None:  # a number: the linear fraction of critical, as before
+        changes["roll_damping_ratio"] = ratio
+    elif rd is not None:
+        changes["roll_damping"] = rd
+    elif opts.roll_damping == "none" and opts.roll_damping_ratio == 0:  # user-facing default (docs/roll.md)
+        changes["roll_damping"] = USER_DEFAULT
+    if args.roll_amplitude is not None:
+        changes["roll_amplitude_deg"] = args.roll_amplitude
+    if args.wave_amplitude is not None:
+        changes["wave_amplitude_m"] = args.wave_amplitude
+    with _as_options(args, {"n_panels": ("--panels", "panels"), "roll_damping_ratio": ("--roll-damping", "roll_damping"),
+                            "roll_damping": ("--roll-damping", "roll_damping"),
+                            "roll_amplitude_deg": ("--roll-amplitude", "roll_amplitude"),
+                            "wave_amplitude_m": ("--wave-amplitude", "wave_amplitude")}):
         return dataclasses.replace(opts, **changes) if changes else opts
+
+
+def _keels(args, hull):
+    """The hull with the --bilge-keels pair, if given."""
+    from seasheet import engine
+
+    if args.bilge_keels is None:
+        return hull
+    try:
+        vals = [float(v) for v in args.bilge_keels.split(",")]
+        if len(vals) not in (2, 3):
+            raise ValueError
+    except ValueError:
+        raise engine.InputError.single("--bilge-keels", args.bilge_keels,
+                                       "length,breadth[,x_center] in m (numbers separated by commas)") from None
+    return hull.with_bilge_keels(engine.BilgeKeels(*vals))
+
+
+def _roll_text(opts, hull) -> str:
+    """The roll damping of a run in words (the report's options line)."""
+    keels = getattr(hull, "bilge_keels", None)
+    k = ("no bilge keels" if keels is None else
+         f"bilge keels {keels.length:g} m × {keels.breadth:g} m at x = {keels.x_center:g} m")
+    if opts.roll_damping in ("ikeda", "simplified"):
+        at = (f"iterated in regular waves of {opts.wave_amplitude_m:g} m" if opts.wave_amplitude_m > 0
+              else f"linearised at {opts.roll_amplitude_deg:g}°")
+        extra = f" + {opts.roll_damping_ratio:g} of critical" if opts.roll_damping_ratio > 0 else ""
+        return f"{opts.roll_damping} ({k}), {at}{extra}"
+    return f"{opts.roll_damping_ratio:g} of critical (no viscous model)"
 
 
 def _check_outputs(args):
@@ -388,6 +440,7 @@ def _run(args, argv) -> int:
     _check_text(args)
     _check_outputs(args)  # before any long computation
     hull, pcond, popts, source = _load(args)
+    hull = _keels(args, hull)
     _warn_reversed(args, hull)
     cond = _conditions(args, pcond)
     opts = _options(args, popts)
@@ -425,7 +478,7 @@ def _run(args, argv) -> int:
         options = [("strip discretisation", f"{hull.n_sections} section intervals "
                     f"({getattr(hull, 'section_spacing', 'uniform')}), {opts.n_panels} panels per half section "
                     f"({opts.panel_spacing}); irregular frequencies: {opts.irregular_frequencies}; "
-                    f"roll damping {opts.roll_damping_ratio:g} of critical")]
+                    f"roll damping: {_roll_text(opts, hull)}")]
     if strip is not None:  # the far field (steady forces) is computed while the report is gathered
         line.note("steady forces (far field) and report")
     try:

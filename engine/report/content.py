@@ -128,6 +128,7 @@ class ReportContent:
     options: list = field(default_factory=list)      # [(name, value)]
     has_formula: bool = False
     has_strip: bool = False
+    roll: dict | None = None  # the Roll damping sheet's data (engine/report/roll_sheet.py), or None
 
     @property
     def shape(self) -> tuple[int, int, int]:
@@ -358,6 +359,10 @@ def build_content(hull=None, conditions=None, formula=None, strip=None, *, hull_
                                 "forces (added resistance, sway force, yaw moment)."))
         _gather_strip(content, strip, shape)
     _gather_comparisons(content, formula, strip)
+    if strip is not None:  # issue 15: the viscous roll damping the run used
+        from .roll_sheet import roll_content
+
+        content.roll = roll_content(hull, strip)
     return content
 
 

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import comparison as _bands
+from . import roll_sheet
 from .atomic import atomic_write_bytes, check_target
 from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 
@@ -62,6 +63,7 @@ SHEETS = (
     ("Steady forces", "added resistance (empirical and strip), steady sway force and yaw moment"),
     ("Formula vs strip", "the formula beside the strip value with the deviation, per condition"),
     ("Notes", "warnings, formula validity notes and conditions that could not be solved"),
+    ("Roll damping", "viscous roll damping by component, the simplified method beside it, roll RAO with and without, decay"),
 )
 
 
@@ -112,6 +114,7 @@ def workbook(c: ReportContent):
     _comparison(sheets["Formula vs strip"], c)
     _charts(sheets["Charts"], sheets["Formula vs strip"], c)
     _notes(sheets["Notes"], c)
+    roll_sheet.write(sheets["Roll damping"], c)  # engine/report/roll_sheet.py (issue 15)
     for sheet in wb.worksheets:
         _page(sheet, c)
     _no_formulas(wb)

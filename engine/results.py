@@ -510,7 +510,13 @@ def concat_results(results, dim: str = "wavelength_ratio") -> StripResult:
         failures += [((i, j, w + int(n_w[k])), r) for (i, j, w), r in p._failures]
     constants = dict(rho=first.rho, B=first.B, mass=first.mass, volume=first.volume,
                      waterplane_area=first.waterplane_area, section_x=first._section_x)
+    rolls = [p.roll_damping for p in parts]
+    roll = None
+    if all(r is not None for r in rolls):  # issue 15: the viscous roll damping, joined the same way
+        from .roll.strip import concat as concat_roll
+
+        roll = concat_roll(rolls)
     out = StripResult(grid, arrays, first._restoring, constants, particulars=first.particulars,
-                      options=first.options, notes=notes, failures=failures)
+                      options=first.options, notes=notes, failures=failures, roll_damping=roll)
     out._parts = tuple(parts)
     return out

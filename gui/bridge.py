@@ -302,3 +302,45 @@ def cli_main(argv) -> int:
     from seasheet.engine import cli
 
     return cli.main(argv)
+
+
+# --- viscous roll damping (issue 15; gui/roll_panel.py) ---------------------------------------------------
+
+def bilge_keels(length, breadth, x_center=0.0):
+    """An engine.BilgeKeels (InputError naming the field when invalid)."""
+    return engine.BilgeKeels(length, breadth, x_center)
+
+
+def roll_view(result, i: int, j: int, phi0_deg: float = 10.0) -> dict | None:
+    """What the Roll damping tab draws at speed i and heading j of a strip result with viscous roll damping
+    (None without one): ω_e, λ/L, roll RAO with and without (rad/m), B̂ per component and of the simplified
+    method beside them, and the decay curve from the same model (engine/roll)."""
+    from seasheet.engine.roll.components import COMPONENTS, LABELS
+    from seasheet.engine.roll.decay import decay_of_run
+    from seasheet.engine.roll.simplified import simplified
+
+    rd = getattr(result, "roll_damping", None)
+    if rd is None:
+        return None
+    c = rd.components
+    bh = {k: c.b_hat(k).reshape(rd.shape)[i, j] for k in COMPONENTS + ("total",)}
+    p = result.particulars
+    w = np.abs(np.asarray(result.omega_e, float)[i, j])
+    amp = rd.roll_amplitude.reshape(rd.shape)[i, j]
+    s = simplified(p.L, p.B, p.d, p.Cb, p.Cm, p.OG, w, amp, g=result.g, warn=False)
+    try:
+        decay = decay_of_run(result, i, j, phi0_deg)
+    except (ValueError, FloatingPointError):
+        decay = None
+    return {"omega_e": w, "wavelength_ratios": np.asarray(result.wavelength_ratios, float),
+            "with": np.abs(rd.rao_roll()[i, j]), "without": np.abs(rd.rao_roll(0.0)[i, j]), "b_hat": bh,
+            "labels": LABELS, "simplified": s.total, "amplitude_deg": np.degrees(amp), "method": rd.method,
+            "mode": rd.mode, "wave_amplitude_m": rd.wave_amplitude_m, "decay": decay,
+            "converged": bool(np.all(rd.converged.reshape(rd.shape)[i, j]))}
+
+
+def roll_user_default() -> str:
+    """The roll damping user-facing runs start with ('ikeda', docs/roll.md)."""
+    from seasheet.engine.roll.options import USER_DEFAULT
+
+    return USER_DEFAULT

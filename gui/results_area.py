@@ -36,6 +36,11 @@ class ResultsArea:
         self.plot_tabs.addTab(self.sections_tab, "Sections")
         self.hull_view = HullView()
         self.plot_tabs.addTab(self.hull_view, "Hull")
+        from .roll_panel import RollPanel  # issue 15: viscous roll damping (docs/roll.md)
+
+        self.roll_panel = RollPanel(self)
+        self.plot_tabs.addTab(self.roll_panel, "Roll damping")
+        self._opt_defaults["roll_damping"] = ("str", bridge.roll_user_default())  # user-facing default: Ikeda
         self.plot_tabs.currentChanged.connect(self._on_tab_changed)
         right = QSplitter(Qt.Vertical)
         right.addWidget(self.plot_tabs)

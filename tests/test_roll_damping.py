@@ -286,3 +286,16 @@ def test_simplified_in_a_strip_run_keeps_the_strip_wave_part():
                                engine.StripOptions(n_panels=8, roll_damping="simplified"))
     np.testing.assert_allclose(s.roll_damping.grid("wave")[..., 1:], base.damping[..., 3, 3], rtol=1e-12)
     assert np.all(s.roll_damping.grid("bilge_keel_hull") == 0)
+
+
+def test_runs_split_by_wavelength_join_their_roll_damping(wigley):
+    opts = engine.StripOptions(n_panels=8, roll_damping="ikeda", wave_amplitude_m=0.01)
+    whole = engine.solve_strip(wigley, COND, opts)
+    wl = COND.wavelength_ratios
+    parts = [engine.solve_strip(wigley, engine.Conditions(COND.froude, COND.headings_deg, wl[a:b]), opts)
+             for a, b in ((0, 5), (5, 12))]
+    joined = engine.concat_results(parts)
+    for name in ("eddy", "wave", "viscous"):
+        np.testing.assert_allclose(joined.roll_damping.grid(name), whole.roll_damping.grid(name), rtol=1e-12)
+    np.testing.assert_allclose(joined.roll_damping.rao_roll(0.0), whole.roll_damping.rao_roll(0.0), rtol=1e-12)
+    np.testing.assert_allclose(joined.roll_damping.roll_amplitude, whole.roll_damping.roll_amplitude, rtol=1e-12)

@@ -144,3 +144,27 @@ def apply(plan, a_g, b_g, C_g, M, FK, SC, R):
                             _A=A, _E=E, _omega=omega)
     object.__setattr__(rec, "_model", model)
     return b_new, rec
+
+
+def concat(records) -> RollLinearisation:
+    """One :class:`RollLinearisation` from runs that differ only in their wavelengths (engine.concat_results)."""
+    first = records[0]
+
+    def join(get, tail=()):
+        return np.concatenate([np.asarray(get(r)).reshape(tuple(r.shape) + tail) for r in records], axis=2).reshape(
+            (-1,) + tail)
+
+    c0 = first.components
+    comp = {k: join(lambda r, k=k: getattr(r.components, k)) for k in
+            ("omega", "roll_amplitude", "speed", "friction", "eddy", "lift", "wave", "bilge_keel_normal",
+             "bilge_keel_hull")}
+    rd = RollDamping(method=c0.method, rho=c0.rho, volume=c0.volume, B=c0.B, g=c0.g, notes=c0.notes, **comp)
+    shape = tuple(first.shape[:2]) + (sum(r.shape[2] for r in records),)
+    notes = list(dict.fromkeys(n for r in records for n in r.notes))
+    rec = RollLinearisation(method=first.method, mode=first.mode, wave_amplitude_m=first.wave_amplitude_m,
+                            components=rd, roll_amplitude=join(lambda r: r.roll_amplitude),
+                            converged=join(lambda r: r.converged), iterations=join(lambda r: r.iterations),
+                            shape=shape, notes=tuple(notes), _A=join(lambda r: r._A, (3, 3)),
+                            _E=join(lambda r: r._E, (3,)), _omega=join(lambda r: r._omega))
+    object.__setattr__(rec, "_model", first._model)
+    return rec

@@ -264,6 +264,7 @@ def test_roll_plot_warns_without_viscous_roll_damping(make_window, qtbot, small)
 
     w = make_window(parts=1)
     small(w)  # β 135°: roll is excited
+    set_cell(w.m_opt, "roll_damping", "none")  # the GUI's default is Ikeda (issue 15): the undamped case asked for
     w.plot_tabs.setCurrentWidget(w.tabs["Motions"])  # only the visible tab is drawn
     title = lambda: w.tabs["Motions"].plots["roll"].titleLabel.text  # noqa: E731
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):

@@ -412,7 +412,8 @@ def test_strip_options_table_carries_every_engine_field(window, cell):
 
     record, problems = window.inputs()
     assert problems == {}
-    assert record.options == engine.StripOptions()  # defaults round-trip through the table
+    # defaults round-trip through the table; roll damping starts at the user-facing Ikeda (issue 15, docs/roll.md)
+    assert record.options == engine.StripOptions(roll_damping="ikeda")
     for f in dataclasses.fields(engine.StripOptions):
         assert f.name in window.m_opt.names()
     strs = [f.name for f in dataclasses.fields(engine.StripOptions) if f.type in ("str", str)]

@@ -1,0 +1,45 @@
+"""The Roll damping tab (issue 15): Ikeda by default, keels on the hull, RAO with/without, components, decay."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from seasheet.gui import bridge
+from tests.gui.conftest import set_cell
+
+needs_strip = pytest.mark.skipif(not bridge.strip_available(), reason="engine.iter_strip not available")
+
+
+@needs_strip
+def test_roll_tab_shows_the_damping_of_the_run(make_window, qtbot, small):
+    w = make_window(parts=2)
+    small(w)  # β 135°: roll is excited
+    set_cell(w.m_cond, "wavelength_ratios", "1:6:8")  # past the roll natural frequency, for the decay curve
+    assert w.m_opt.text("roll_damping") == "ikeda"  # the user-facing default (docs/roll.md)
+    panel = w.roll_panel
+    w.plot_tabs.setCurrentWidget(panel)
+    panel.edits["length"].setText("0.5")
+    panel.edits["breadth"].setText("0.01")
+    assert panel.apply_keels() and w.hull.bilge_keels.length == 0.5
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    rd = w.strip.roll_damping
+    assert rd is not None and rd.method == "ikeda"  # the parts were joined with their roll damping
+    assert np.all(rd.components.bilge_keel_normal > 0)  # the keels reached the run
+    qtbot.waitUntil(lambda: panel.c_with.getData()[0] is not None and len(panel.c_with.getData()[0]) > 0,
+                    timeout=10000)
+    _x, y_with = panel.c_with.getData()
+    _x, y_without = panel.c_without.getData()
+    assert np.nanmax(y_with) < np.nanmax(y_without)  # viscous damping lowers the roll peak
+    assert "linearised at 10°" in panel.p_rao.titleLabel.text
+    assert len(panel.c_decay.getData()[0]) > 10
+    _x, bk = panel.c_comp["bilge_keel_hull"].getData()
+    assert np.all(np.asarray(bk) > 0)
+    panel.edits["length"].setText("-1")
+    assert not panel.apply_keels() and "bilge_keels.length" in panel.keel_label.text()
+    set_cell(w.m_opt, "roll_damping", "none")
+    with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
+        assert w.run_strip() is True
+    panel.refresh()
+    assert "no viscous roll damping" in panel.info.text()

@@ -25,13 +25,15 @@ from seasheet import engine
 
 
 def _time(f, repeat):
+    """(median, min, max) wall time and the median process CPU time (less sensitive to a shared machine)."""
     f()
-    ts = []
+    ts, cs = [], []
     for _ in range(repeat):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         f()
         ts.append(time.perf_counter() - t)
-    return statistics.median(ts), min(ts), max(ts)
+        cs.append(time.process_time() - c)
+    return statistics.median(ts), min(ts), max(ts), statistics.median(cs)
 
 
 def main():
@@ -55,10 +57,10 @@ def main():
                             ("ikeda waves 1 m", engine.StripOptions(roll_damping="ikeda", wave_amplitude_m=1.0)),
                             ("simplified", engine.StripOptions(roll_damping="simplified"))):
             p = dataclasses.replace(plan, options=opts)
-            med, lo, hi = _time(lambda p=p: pipeline.synthesise(p, sections), a.repeat)
-            base = med if base is None else base
-            print(f"{name:12s} {label:16s} synthesis median {1e3 * med:7.2f} ms (min {1e3 * lo:6.2f}, max {1e3 * hi:6.2f})"
-                  f"  added {1e3 * (med - base):6.2f} ms")
+            med, lo, hi, cpu = _time(lambda p=p: pipeline.synthesise(p, sections), a.repeat)
+            base = (lo, cpu) if base is None else base
+            print(f"{name:12s} {label:16s} synthesis median {1e3 * med:7.2f} ms (min {1e3 * lo:6.2f}, max {1e3 * hi:6.2f}; "
+                  f"CPU median {1e3 * cpu:6.2f}) added: min {1e3 * (lo - base[0]):6.2f} ms, CPU {1e3 * (cpu - base[1]):6.2f} ms")
 
 
 if __name__ == "__main__":

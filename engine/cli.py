@@ -352,8 +352,9 @@ def _options(args, project_opts):
         ratio = None if rd is None else float(rd)
     except ValueError:
         ratio = None
-    if ratio is not None:  # a number: the linear fraction of critical, as before
+    if ratio is not None:  # a number: the linear fraction of critical, as before (and no viscous model)
         changes["roll_damping_ratio"] = ratio
+        changes["roll_damping"] = ratio if ratio > 0 else "none"
     elif rd is not None:
         changes["roll_damping"] = rd
     elif opts.roll_damping == "none" and opts.roll_damping_ratio == 0:  # user-facing default (docs/roll.md)

@@ -75,3 +75,18 @@ def test_report_sheet_matches_the_result(tmp_path):
     ws = openpyxl.load_workbook(engine.write_excel(tmp_path / "p.xlsx", hull=hull, conditions=cond, strip=plain))[
         "Roll damping"]
     assert "no viscous roll damping" in ws["A2"].value
+
+
+def test_cli_roll_options_over_a_project_s():
+    def opts(*extra, project=None):
+        args = cli._parser().parse_args(["run", "--example", "box", *extra])
+        return cli._options(args, project)
+
+    assert opts().roll_damping == "ikeda" and opts().roll_amplitude_deg == 10.0  # the user-facing default
+    assert opts("--roll-damping", "0").roll_damping == "none"  # a number: the linear fraction, as before
+    saved = engine.StripOptions(roll_damping=0.05)
+    o = opts("--roll-damping", "0.1", project=saved)
+    assert (o.roll_damping, o.roll_damping_ratio) == (0.1, 0.1)
+    o = opts("--roll-damping", "simplified", "--wave-amplitude", "1.5", project=saved)
+    assert (o.roll_damping, o.wave_amplitude_m, o.roll_damping_ratio) == ("simplified", 1.5, 0.05)
+    assert opts(project=engine.StripOptions(roll_damping="none", roll_damping_ratio=0.02)).roll_damping == "none"

@@ -69,6 +69,10 @@ _EXPORTS = {
     "write_csv": ".report",
     "write_wamit": ".export",  # WAMIT .1/.3/.4 and OrcaFlex RAOs (docs/interop.md)
     "write_orcaflex": ".export",
+    # viscous roll damping (docs/roll.md)
+    "BilgeKeels": ".hull",
+    "roll_damping": ".roll",
+    "RollDamping": ".roll",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

@@ -64,6 +64,11 @@ _EXPORTS = {
     "write_excel": ".report",
     "write_json": ".report",
     "write_csv": ".report",
+    # the 3D column (optional extra seasheet[3d]; docs/3d.md): importing these does not import Capytaine
+    "solve_3d": ".panel3d",
+    "iter_3d": ".panel3d",
+    "MeshSpec": ".panel3d",
+    "PanelResult": ".panel3d",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

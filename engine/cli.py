@@ -116,9 +116,13 @@ def _run_parser(sub) -> None:
                          f"{DEFAULT_WL_RANGE[0]:g} {DEFAULT_WL_RANGE[1]:g} {DEFAULT_WL_RANGE[2]})")
 
     m = r.add_argument_group("methods")
-    m.add_argument("--method", choices=("strip", "formulas", "both"), default="both",
+    m.add_argument("--method", choices=("strip", "formulas", "both", "3d", "all"), default="both",
                    help="strip theory (seed 001, seconds), simplified formulas (seed 000, instant) or both "
-                        "side by side (default both)")
+                        "side by side (default both); '3d' adds the 3D panel method (Capytaine, zero speed, "
+                        "minutes; the optional extra: pip install 'seasheet[3d]') to the formulas, 'all' to both")
+    m.add_argument("--mesh-3d", type=int, nargs=3, metavar=("N_LENGTH", "N_GIRTH", "N_LID"),
+                   help="the 3D mesh: station intervals, panels per half section, lid panels across the half "
+                        "breadth (default 40 12 4; docs/3d.md)")
     m.add_argument("--sections", type=int, metavar="N", help="number of section intervals along the length "
                    "(even; default: the hull's, 60 for the modified Wigley)")
     m.add_argument("--panels", type=int, metavar="N", help="panels per half section (default: the project's, else 30)")
@@ -393,7 +397,9 @@ def _run(args, argv) -> int:
     opts = _options(args, popts)
     notes = []
     formula = strip = None
-    if args.method in ("formulas", "both"):
+    if args.method in ("3d", "all"):
+        _check_3d(args)  # before any long computation
+    if args.method in ("formulas", "both", "3d", "all"):
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
             formula = engine.solve_formulas(hull.particulars, cond, rho=hull.rho, extrapolation=args.extrapolation)
@@ -403,7 +409,7 @@ def _run(args, argv) -> int:
                 notes.append(f"formula: {text}")
     show = args.progress if args.progress is not None else (sys.stderr.isatty() and not args.quiet)
     line = _ProgressLine(bool(show) and args.method != "formulas", sys.stderr.isatty())
-    if args.method in ("strip", "both"):
+    if args.method in ("strip", "both", "all"):
         from seasheet.engine.bem2d.influence import solver_cache_cold
         from seasheet.engine.pipeline import drive
 
@@ -426,6 +432,7 @@ def _run(args, argv) -> int:
                     f"({getattr(hull, 'section_spacing', 'uniform')}), {opts.n_panels} panels per half section "
                     f"({opts.panel_spacing}); irregular frequencies: {opts.irregular_frequencies}; "
                     f"roll damping {opts.roll_damping_ratio:g} of critical")]
+    table3d = _run_3d(args, hull, cond, opts, formula, strip, line, notes) if args.method in ("3d", "all") else None
     if strip is not None:  # the far field (steady forces) is computed while the report is gathered
         line.note("steady forces (far field) and report")
     try:
@@ -434,6 +441,10 @@ def _run(args, argv) -> int:
                                        notes=notes)
     finally:
         line.finish()
+    if table3d is not None:
+        from seasheet.engine.report import panel3d
+
+        panel3d.attach(content, table3d)
     written = []
     if args.xlsx:
         written.append(report.write_excel(args.xlsx, content))
@@ -445,6 +456,10 @@ def _run(args, argv) -> int:
             written.append(write(path, content))
     if not (args.xlsx or args.json or args.csv):
         _print_table(content)
+        if table3d is not None:
+            from seasheet.engine.report import panel3d
+
+            print("\n" + panel3d.text_table(table3d))
     for path in written:
         _say(args, f"wrote {path}")
     if content.notes:
@@ -454,6 +469,39 @@ def _run(args, argv) -> int:
              "".join(f"\n  - {cnd}: {why}" for cnd, why in content.failures))
         return EXIT_PARTIAL
     return EXIT_OK
+
+
+def _check_3d(args) -> None:
+    """The 3D column needs the optional extra: say so, with the install command, before any work."""
+    from seasheet.engine import InputError, panel3d
+
+    if not panel3d.available():
+        raise InputError.single("method", args.method, "a method whose solver is installed: the 3D column needs "
+                                "Capytaine, " + panel3d.INSTALL_HINT)
+
+
+def _run_3d(args, hull, cond, opts, formula, strip, line, notes):
+    """The 3D run at Fn = 0 (in its own process, cached) and its three-way table; None without Fn = 0."""
+    import numpy as np
+
+    from seasheet import engine
+    from seasheet.engine.panel3d import MeshSpec
+    from seasheet.engine.pipeline import drive
+    from seasheet.engine.report import panel3d
+
+    if not np.any(np.asarray(cond.froude, float) == 0.0):
+        notes.append("3d: the 3D column is absent: it runs at zero speed only and the conditions have no Fn = 0")
+        return None
+    spec = MeshSpec(*args.mesh_3d) if args.mesh_3d else None
+    cond0 = engine.Conditions(froude=0.0, headings_deg=cond.headings_deg, wavelength_ratios=cond.wavelength_ratios)
+    try:
+        result, _ = drive(engine.iter_3d(hull, cond0, panels=spec, options=opts),
+                          lambda p: line(p.done, p.total, p.stage))
+    except BaseException:
+        line.finish()
+        raise
+    notes.extend(f"3d: {n}" for n in result.notes if f"3d: {n}" not in notes)
+    return panel3d.three_way(result, strip=strip, formula=formula)
 
 
 def _write_stdout(text: str) -> None:

@@ -128,6 +128,7 @@ class ReportContent:
     options: list = field(default_factory=list)      # [(name, value)]
     has_formula: bool = False
     has_strip: bool = False
+    extras: dict = field(default_factory=dict)  # {name: table} of optional columns (the 3D: engine/report/panel3d.py)
 
     @property
     def shape(self) -> tuple[int, int, int]:

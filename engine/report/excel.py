@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import comparison as _bands
+from . import panel3d
 from .atomic import atomic_write_bytes, check_target
 from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 
@@ -112,6 +113,7 @@ def workbook(c: ReportContent):
     _comparison(sheets["Formula vs strip"], c)
     _charts(sheets["Charts"], sheets["Formula vs strip"], c)
     _notes(sheets["Notes"], c)
+    panel3d.write_sheet(wb, c)  # the 3D column's sheet when a 3D result is attached (engine/report/panel3d.py)
     for sheet in wb.worksheets:
         _page(sheet, c)
     _no_formulas(wb)

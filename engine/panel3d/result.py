@@ -1,0 +1,200 @@
+"""The 3D panel result: an immutable record with the strip result's names, shapes and labels.
+
+Arrays lead with (n_speed = 1, n_heading, n_wavelength) at Fn = 0 (the 3D column is zero-speed only,
+docs/3d.md); conventions are API.md's (seed 001 axes, e^{iωt}, about G). One exciting method: the
+diffraction problem is solved directly, so ``exciting()`` and ``rao()`` take ``method="exact"`` alone and
+the labelled dataset's ``exciting_method`` dimension has that one label. The record computes nothing.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..errors import InputError
+from ..variables import DOF
+
+METHODS = ("exact",)
+_ARRAYS = {"added_mass": (6, 6), "damping": (6, 6), "froude_krylov": (6,), "scattering": (6,), "exciting": (6,),
+           "rao": (6,), "drift_surge": (), "failed": ()}
+
+
+class PanelResult:
+    """The result of :func:`engine.solve_3d` (module docstring).
+
+    Parameters
+    ----------
+    grid : engine.ConditionGrid
+        The run's conditions (Fn = 0 only).
+    arrays : dict
+        {name: array} for every name of ``_ARRAYS``, shaped grid.shape + trailing shape.
+    restoring, mass_matrix : ndarray (6, 6)
+        About G: the strip side's own (same hull, same options).
+    info : dict
+        rho, B, mass, volume, waterplane_area, n_hull, n_lid (panels of the half mesh), capytaine
+        (version), mesh (the MeshSpec as a dict), cached (bool).
+    notes, failures
+        What the run assumed; (index tuple, reason) of the conditions left NaN.
+    """
+
+    dof_names = DOF
+
+    def __init__(self, grid, arrays: dict, restoring, mass_matrix, info: dict, *, notes=(), failures=()):
+        missing = set(_ARRAYS) - set(arrays)
+        if missing:
+            raise InputError.single("arrays", sorted(missing), "every per-condition array of a PanelResult")
+        self._grid = grid
+        self._a = {}
+        for name, tail in _ARRAYS.items():
+            a = np.array(arrays[name], copy=True).reshape(grid.shape + tail)
+            a.flags.writeable = False
+            self._a[name] = a
+        self._restoring = np.array(restoring, float)
+        self._mass_matrix = np.array(mass_matrix, float)
+        for a in (self._restoring, self._mass_matrix):
+            a.flags.writeable = False
+        self.info = dict(info)
+        self.rho, self.g, self.L, self.B = float(info["rho"]), grid.g, grid.L, float(info["B"])
+        self._notes = tuple(notes)
+        self._failures = tuple(sorted((tuple(int(v) for v in i), str(r)) for i, r in failures))
+
+    # --- the grid (as StripResult) ------------------------------------------------------------
+    @property
+    def grid(self):
+        """The run's engine.ConditionGrid."""
+        return self._grid
+
+    @property
+    def shape(self) -> tuple:
+        """(n_speed, n_heading, n_wavelength); n_speed is 1 (Fn = 0)."""
+        return self._grid.shape
+
+    @property
+    def froude(self) -> np.ndarray:
+        """(1,) the Froude number 0."""
+        return self._grid.froude.copy()
+
+    @property
+    def headings_deg(self) -> np.ndarray:
+        """(n_heading,) wave headings β, deg (180 head seas)."""
+        return self._grid.headings_deg.copy()
+
+    @property
+    def wavelength_ratios(self) -> np.ndarray:
+        """(n_wavelength,) λ/L."""
+        return self._grid.wavelength_ratios.copy()
+
+    @property
+    def omega(self) -> np.ndarray:
+        """(n_wavelength,) wave frequency ω0, rad/s (= the encounter frequency at Fn = 0)."""
+        return self._grid.omega.copy()
+
+    @property
+    def omega_e(self) -> np.ndarray:
+        """Encounter frequency on the grid, rad/s (ω0 at zero speed)."""
+        return self._grid.omega_e.copy()
+
+    @property
+    def speed(self) -> np.ndarray:
+        """(1,) ship speed, m/s: 0."""
+        return self._grid.froude * math.sqrt(self.g * self.L)
+
+    @property
+    def notes(self) -> list:
+        """What the run assumed (mesh, lid, zero speed, cache)."""
+        return list(self._notes)
+
+    @property
+    def failures(self) -> list:
+        """(index tuple, reason) for every condition left NaN; empty when all solved."""
+        return list(self._failures)
+
+    @property
+    def failed(self) -> np.ndarray:
+        """Bool on the grid: the conditions left NaN."""
+        return self._a["failed"].copy()
+
+    # --- coefficients, forces and motions (StripResult's names) -------------------------------
+    @staticmethod
+    def _method(method):
+        if method not in METHODS:
+            raise InputError.single("method", method, "'exact' (the 3D solves the diffraction problem directly)")
+
+    @property
+    def added_mass(self) -> np.ndarray:
+        """Added mass about G, real (…, 6, 6)."""
+        return self._a["added_mass"].copy()
+
+    @property
+    def damping(self) -> np.ndarray:
+        """Wave damping about G, real (…, 6, 6)."""
+        return self._a["damping"].copy()
+
+    @property
+    def restoring(self) -> np.ndarray:
+        """Hydrostatic restoring about G, real (6, 6): the strip side's (seed 001 (84), (103))."""
+        return self._restoring.copy()
+
+    @property
+    def mass_matrix(self) -> np.ndarray:
+        """Rigid-body mass matrix about G, (6, 6), seed 001 (112)."""
+        return self._mass_matrix.copy()
+
+    @property
+    def froude_krylov(self) -> np.ndarray:
+        """Froude-Krylov force about G, complex (…, 6), on the 3D mesh."""
+        return self._a["froude_krylov"].copy()
+
+    def exciting(self, method="exact") -> np.ndarray:
+        """Total wave exciting force about G (Froude-Krylov + diffraction), complex (…, 6)."""
+        self._method(method)
+        return self._a["exciting"].copy()
+
+    def rao(self, method="exact") -> np.ndarray:
+        """Motions about G per unit wave amplitude, complex (…, 6), m/m and rad/m."""
+        self._method(method)
+        return self._a["rao"].copy()
+
+    def added_resistance(self, method="exact", motion="free") -> np.ndarray:
+        """Mean drift force opposing +x per ζ_a², N/m², at Fn = 0 (the added resistance at zero speed):
+        Capytaine's far-field (Maruo) formula on the free body's Kochin functions; ``motion`` 'free' only."""
+        self._method(method)
+        if motion != "free":
+            raise InputError.single("motion", motion, "'free' (the 3D far field is computed for the free body)")
+        return self._a["drift_surge"].copy()
+
+    # --- labels ----------------------------------------------------------------------------------
+    def labelled(self):
+        """The labelled arrays (engine.dataset.Labelled), the strip result's names and dimensions."""
+        from ..dataset import condition_coords, label
+        from ..variables import VARIABLES
+
+        gr, a = self._grid, self._a
+        one = lambda x: x[..., None, :]  # the exciting_method dimension with its one label
+        arrays = {"added_mass": a["added_mass"], "damping": a["damping"], "froude_krylov": a["froude_krylov"],
+                  "exciting": one(a["exciting"]), "scattering": one(a["scattering"]), "rao": one(a["rao"]),
+                  "restoring": self._restoring, "failed": a["failed"],
+                  "added_resistance": a["drift_surge"][..., None, None]}
+        coords = condition_coords(gr.froude, gr.headings_deg, gr.wavelength_ratios, gr.omega, gr.omega_e)
+        coords["speed"] = ("froude", self.speed, {"long_name": VARIABLES["speed"].long_name, "units": "m/s"})
+        attributes = {"result": "3D panel method at zero speed (Capytaine " + str(self.info.get("capytaine")) + ")",
+                      "rho": self.rho, "g": self.g, "L": self.L, "B": self.B, "mass": float(self.info["mass"]),
+                      "n_hull_panels_half": int(self.info["n_hull"]), "n_lid_panels_half": int(self.info["n_lid"]),
+                      "mesh": repr(self.info.get("mesh")), "notes": list(self._notes),
+                      "failures": [f"{i}: {r}" for i, r in self._failures]}
+        return label(arrays, coords, methods=METHODS, motions=("free",), attributes=attributes)
+
+    def to_xarray(self):
+        """The labelled xarray.Dataset (units and long names from engine.variables), as StripResult's."""
+        return self.labelled().to_xarray()
+
+    def to_netcdf(self, path) -> None:
+        """Write :meth:`to_xarray` to a NetCDF file, atomically."""
+        from ..dataset import write_netcdf
+
+        write_netcdf(self.to_xarray(), path)
+
+    def __repr__(self) -> str:
+        return (f"PanelResult(shape={self.shape}, panels={self.info['n_hull']}+{self.info['n_lid']} per half, "
+                f"failures={len(self._failures)})")

@@ -23,7 +23,7 @@ def main():
     ap.add_argument("--factors", type=float, nargs="+", default=[0.5, 0.75, 1.0, 1.5])
     args = ap.parse_args()
     cond = engine.Conditions(froude=0.0, headings_deg=180.0, wavelength_ratios=WL)
-    print("| hull | mesh (n_length × n_girth, lid) | panels per half (hull + lid) | max |ΔA33| | max |ΔB33| | s |")
+    print("| hull | mesh (n_length × n_girth, lid) | panels per half (hull + lid) | A33 change | B33 change | s |")
     print("|---|---|---|---|---|---|")
     for name in ("s175", "modified-wigley"):
         hull = engine.example_hull(name)

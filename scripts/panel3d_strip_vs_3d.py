@@ -15,7 +15,7 @@ from seasheet.engine.report.panel3d import three_way
 
 WL = np.round(np.linspace(0.4, 2.0, 9), 3)
 ROWS = (("A33", "A33"), ("B33", "B33"), ("A55", "A55"), ("B55", "B55"), ("heave RAO", "|X3|"), ("pitch RAO", "|X5|"),
-        ("heave exciting |F3|", "|F3|"), ("pitch exciting |F5|", "|F5|"))
+        ("heave exciting force amplitude", "|F3|"), ("pitch exciting moment amplitude", "|F5|"))
 
 
 def table(name):

@@ -93,3 +93,17 @@ def test_roll_damping_ratio_adds_to_b44_as_on_the_strip_side(tmp_path):
     a44, M44, c44 = plain.added_mass[0, 0, 0, 3, 3], plain.mass_matrix[3, 3], plain.restoring[3, 3]
     extra = 2 * 0.1 * np.sqrt(c44 * (M44 + a44))  # engine/strip/motions.py roll_damping
     assert damped.damping[0, 0, 0, 3, 3] == pytest.approx(plain.damping[0, 0, 0, 3, 3] + extra, rel=1e-12)
+
+
+def test_zero_speed_added_resistance_from_the_far_field_is_positive_and_vanishes_in_long_waves(tmp_path):
+    # THEORY.md identities: the free ship's added resistance → 0 in long waves; head seas push it aft
+    # (positive, opposing forward motion); the strip's far field at U = 0 has the same order (same peak λ/L)
+    hull = engine.example_hull("modified-wigley")
+    wl = [0.5, 0.8, 1.0, 1.2, 3.0]
+    cond = engine.Conditions(froude=0.0, headings_deg=180.0, wavelength_ratios=wl)
+    r = engine.solve_3d(hull, cond, panels=MeshSpec(20, 6, 2), cache_dir=tmp_path, process=False).added_resistance()[0, 0]
+    s = engine.solve_strip(hull, cond).added_resistance()[0, 0]
+    assert np.all(r[:4] > 0)
+    assert abs(r[-1]) < 0.02 * r.max()
+    assert np.argmax(r) == np.argmax(s)
+    assert 0.3 < r.max() / s.max() < 3  # same order; the two far fields differ (docs/3d.md)

@@ -95,3 +95,19 @@ def test_conventions_froude_krylov_3d_equals_the_strip_within_one_percent(name, 
                 assert np.abs(f3[:, j] - fs[:, j]).max() <= 0.01 * scale[j], (name, wl[i], j)
             else:  # zero by symmetry on the strip side (sway, roll, yaw in head seas): small on the mesh
                 assert np.abs(f3[:, j]).max() <= 1e-3 * np.abs(fs).max(), (name, wl[i], j)
+
+
+def test_numpy_far_field_drift_equals_capytaines_own_function():
+    # engine/panel3d/drift.py re-states the k = l term of Capytaine's far_field_mean_drift_force in numpy;
+    # on one solve and arbitrary motions (head, oblique and following seas) the two must agree to round-off
+    from seasheet.engine.panel3d.drift import added_resistance, added_resistance_capytaine
+
+    hull = engine.example_hull("modified-wigley")
+    p = hull.particulars
+    body = capytaine_body(build_mesh(hull, MeshSpec(12, 4, 2)), (p.LCG, 0.0, p.OG))
+    beta = np.radians([180.0, 135.0, 0.0])
+    out = solve_frequency(body, make_solver(), 5.0, beta, 1000.0, G)
+    rng = np.random.default_rng(17)
+    X = rng.normal(size=(3, 6)) + 1j * rng.normal(size=(3, 6))
+    args = (5.0, beta, out["kochin_radiation"], out["kochin_diffraction"], X, 1000.0, G)
+    np.testing.assert_allclose(added_resistance(*args), added_resistance_capytaine(*args), rtol=1e-10)

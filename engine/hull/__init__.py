@@ -153,7 +153,20 @@ def _s175() -> Hull:
     return s175_hull()
 
 
-_EXAMPLES = {"modified-wigley": _modified_wigley, "box": _box, "s175": _s175}
+def _journee(B: float, name: str) -> Hull:
+    # source: Journée (1992), TU Delft report 0909: L 3 m, d 0.1875 m, c2 0.2, alpha 1 (I, II), k_yy 0.25 L,
+    # fresh water (THEORY.md "Hulls used in the checks"). Their KG is not in the validation data here; the
+    # hull's default GM = 0.05 B stands in (noted): it moves G vertically, which head-sea heave and pitch
+    # barely feel (the tank restrained roll)
+    L = 3.0
+    h = wigley_hull(L, B, 0.1875, c2=0.2, alpha=1.0, n_sections=60, LCG=0.0, kyy=0.25 * L, kzz=0.25 * L,
+                    rho=constants.RHO_FRESH, name=name)
+    return h._with_notes([f"{name}: Journée's (1992) model; its KG is not in the validation data, so the default "
+                          "GM = 0.05 B places G (head-sea heave and pitch barely depend on it)"])
+
+
+_EXAMPLES = {"modified-wigley": _modified_wigley, "box": _box, "s175": _s175,
+             "wigley-I": lambda: _journee(0.3, "wigley-I"), "wigley-II": lambda: _journee(0.6, "wigley-II")}
 
 
 def example_hulls() -> list[str]:
@@ -162,13 +175,13 @@ def example_hulls() -> list[str]:
     Returns
     -------
     list of str
-        ``["modified-wigley", "box", "s175"]``.
+        ``["modified-wigley", "box", "s175", "wigley-I", "wigley-II"]``.
 
     Examples
     --------
     >>> from seasheet import engine
     >>> engine.example_hulls()
-    ['modified-wigley', 'box', 's175']
+    ['modified-wigley', 'box', 's175', 'wigley-I', 'wigley-II']
     """
     return list(_EXAMPLES)
 
@@ -181,10 +194,11 @@ def example_hull(name: str = "modified-wigley") -> Hull:
 
     Parameters
     ----------
-    name : {'modified-wigley', 'box', 's175'}, default 'modified-wigley'
+    name : {'modified-wigley', 'box', 's175', 'wigley-I', 'wigley-II'}, default 'modified-wigley'
         ``modified-wigley``: seed 001 Fig. 5 (L 2 m, B 0.3 m, d 0.125 m, OG 0.0404 m, fresh water,
         60 sections); ``box``: a 10 m × 2 m × 0.5 m barge with GM 0.5 m (closed-form hydrostatics);
-        ``s175``: the ITTC S-175 offsets in resources/ at its design draught 9.5 m.
+        ``s175``: the ITTC S-175 offsets in resources/ at its design draught 9.5 m; ``wigley-I``,
+        ``wigley-II``: Journée's (1992) tank models, L 3 m, d 0.1875 m, B 0.3 m and 0.6 m (docs/3d.md).
 
     Returns
     -------

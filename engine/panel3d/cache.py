@@ -1,7 +1,7 @@
 """The on-disk cache of 3D solves: one file per (hull, mesh, frequencies, headings, water, Capytaine version).
 
-Only the hydrodynamic arrays are stored (added mass, damping, Froude-Krylov and diffraction forces per
-frequency); the motions are re-solved from them in microseconds, so a changed roll damping ratio reuses a
+Only the hydrodynamic arrays are stored (added mass, damping, Froude-Krylov and diffraction forces and the
+Kochin functions per frequency); the motions are re-solved from them in microseconds, so a changed roll damping ratio reuses a
 solve. A file is written once, whole, by :func:`engine.report.atomic.atomic_write_bytes` (a temporary file
 beside it, then one rename), so a cancelled or killed run leaves no entry and a reader never sees half of one.
 """
@@ -16,8 +16,8 @@ from pathlib import Path
 
 import numpy as np
 
-FORMAT = 1  # bump when the stored arrays or their conventions change
-FIELDS = ("added_mass", "damping", "froude_krylov", "diffraction", "failed")
+FORMAT = 2  # bump when the stored arrays or their conventions change
+FIELDS = ("added_mass", "damping", "froude_krylov", "diffraction", "kochin_radiation", "kochin_diffraction", "failed")
 
 
 def default_dir() -> Path:

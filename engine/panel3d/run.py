@@ -107,7 +107,8 @@ def plan(hull, conditions, *, panels=None, options=None, rho=None, g=None, memor
              f"3D mesh: {mesh.n_hull} hull + {mesh.n_lid} lid panels per half (MeshSpec {asdict(spec)}); "
              "port/starboard symmetry" + ("; waterline lid for irregular frequencies" if mesh.n_lid else
                                           "; no lid: irregular frequencies are not removed"),
-             "3D added resistance (mean drift force at Fn = 0) not computed: short in this version (docs/3d.md)")
+             "3D added resistance at Fn = 0: the far-field (Maruo) mean drift force of Capytaine from the Kochin "
+             "functions of the free body (docs/3d.md)")
     return Plan3D(hull, spec, mesh, grid, omega, headings, cog, rho, g, M, C, float(options.roll_damping_ratio), k,
                   notes)
 
@@ -129,15 +130,20 @@ def solve_all(mesh_arrays, cog, omega, headings_rad, rho, g, send) -> None:
 
 
 def _empty(n_w: int, n_h: int) -> dict:
+    from .solve import THETA
+
+    n_t = THETA.size
     return {"added_mass": np.full((n_w, 6, 6), np.nan), "damping": np.full((n_w, 6, 6), np.nan),
             "froude_krylov": np.full((n_w, n_h, 6), np.nan + 0j), "diffraction": np.full((n_w, n_h, 6), np.nan + 0j),
-            "failed": np.zeros(n_w, bool)}
+            "kochin_radiation": np.full((n_w, 6, n_t), np.nan + 0j),
+            "kochin_diffraction": np.full((n_w, n_h, n_t), np.nan + 0j), "failed": np.zeros(n_w, bool)}
 
 
 def _put(store: dict, msg, reasons: dict) -> None:
     if msg[0] == "freq":
         _, i, out = msg
-        for name in ("added_mass", "damping", "froude_krylov", "diffraction"):
+        for name in ("added_mass", "damping", "froude_krylov", "diffraction", "kochin_radiation",
+                     "kochin_diffraction"):
             store[name][i] = out[name]
     elif msg[0] == "fail":
         _, i, reason = msg
@@ -222,6 +228,7 @@ def assemble(p: Plan3D, store: dict, reasons: dict, cached: bool):
     """The :class:`PanelResult` from the per-frequency arrays: exciting = FK + diffraction, motions from
     the strip side's M and C with the 3D a, b (seed 001 (111)-(115)), roll damping as the strip's option."""
     from ..strip.motions import roll_damping, solve_motions, system_matrix
+    from .drift import added_resistance
     from .result import PanelResult
 
     gr = p.grid
@@ -236,8 +243,13 @@ def assemble(p: Plan3D, store: dict, reasons: dict, cached: bool):
     E = fk + dif
     X = solve_motions(system_matrix(a, b, p.restoring, p.mass_matrix, omega), E)
     failed = np.tile(store["failed"], n_h)
+    drift = np.full(failed.shape, np.nan)
+    for i in np.flatnonzero(~store["failed"]):  # the far-field mean drift force per frequency, every heading
+        rows = np.arange(n_h) * n_w + i
+        drift[rows] = added_resistance(float(p.omega[i]), p.headings_rad, store["kochin_radiation"][i],
+                                       store["kochin_diffraction"][i], X[rows], p.rho, p.g)
     arrays = {"added_mass": a.copy(), "damping": b, "froude_krylov": fk.copy(), "scattering": dif.copy(),
-              "exciting": E, "rao": X, "failed": failed, "drift_surge": np.full(failed.shape, np.nan)}
+              "exciting": E, "rao": X, "failed": failed, "drift_surge": drift}
     beta = np.repeat(p.headings_rad, n_w)
     sym = (np.abs(np.sin(beta)) < 1e-12) & ~failed
     for name in ("froude_krylov", "scattering", "exciting", "rao"):  # engine.pipeline.zero_by_symmetry's rule

@@ -70,7 +70,13 @@ def make_solver():
     return cpt.BEMSolver()
 
 
-def solve_frequency(body, solver, omega: float, headings_rad, rho: float, g: float) -> dict:
+N_THETA = 240
+THETA = np.arange(-4, N_THETA + 5) * (2.0 * np.pi / N_THETA)
+"""Directions (Capytaine's, rad) of the Kochin functions: a uniform grid through 0 and 2π (every 1.5°) with
+four points beyond each end, as the far-field drift formula needs (a wave direction strictly inside)."""
+
+
+def solve_frequency(body, solver, omega: float, headings_rad, rho: float, g: float, kochin: bool = True) -> dict:
     """Radiation (6 dofs) and diffraction (each heading) at wave frequency ``omega`` (rad/s), deep water.
 
     Returns
@@ -78,32 +84,43 @@ def solve_frequency(body, solver, omega: float, headings_rad, rho: float, g: flo
     dict
         ``added_mass``, ``damping``: real (6, 6) about G [row: force, column: motion]; ``froude_krylov``,
         ``diffraction``: complex (n_heading, 6) per unit wave amplitude about G; all in SeaSheet's conventions
-        (module docstring).
+        (module docstring). With ``kochin``: ``kochin_radiation`` (6, n_θ) and ``kochin_diffraction``
+        (n_heading, n_θ), complex, Capytaine's own conventions on :data:`THETA` (for the drift force, drift.py).
     """
     import capytaine as cpt
     from capytaine.bem.airy_waves import froude_krylov_force
+    from capytaine.post_pro.kochin import compute_kochin
 
     a = np.zeros((6, 6))
     b = np.zeros((6, 6))
+    headings = np.atleast_1d(np.asarray(headings_rad, float))
+    krad = np.zeros((6, THETA.size), complex)
+    kdif = np.zeros((headings.size, THETA.size), complex)
     for j, dof in enumerate(DOFS):
         pb = cpt.RadiationProblem(body=body, radiating_dof=dof, omega=omega, rho=rho, g=g, water_depth=np.inf)
-        res = solver.solve(pb, keep_details=False, _check_wavelength=False)
+        res = solver.solve(pb, keep_details=kochin, _check_wavelength=False)
+        if kochin:
+            krad[j] = compute_kochin(res, THETA)
         am, dm = res.added_mass, res.radiation_damping
         a[:, j] = [am[d] for d in DOFS]
         b[:, j] = [dm[d] for d in DOFS]
     S = SIGN
     a, b = S[:, None] * a * S[None, :], S[:, None] * b * S[None, :]
-    headings = np.atleast_1d(np.asarray(headings_rad, float))
     fk = np.zeros((headings.size, 6), complex)
     dif = np.zeros((headings.size, 6), complex)
     for h, beta in enumerate(headings):
         beta_c = float(np.mod(-beta, 2.0 * np.pi))
         pb = cpt.DiffractionProblem(body=body, wave_direction=beta_c, omega=omega, rho=rho, g=g, water_depth=np.inf)
-        res = solver.solve(pb, keep_details=False, _check_wavelength=False)
+        res = solver.solve(pb, keep_details=kochin, _check_wavelength=False)
+        if kochin:
+            kdif[h] = compute_kochin(res, THETA)
         f_fk = froude_krylov_force(pb)
         fk[h] = -S * np.conj([f_fk[d] for d in DOFS])
         dif[h] = -S * np.conj([res.forces[d] for d in DOFS])
-    return {"added_mass": a, "damping": b, "froude_krylov": fk, "diffraction": dif}
+    out = {"added_mass": a, "damping": b, "froude_krylov": fk, "diffraction": dif}
+    if kochin:
+        out.update(kochin_radiation=krad, kochin_diffraction=kdif)
+    return out
 
 
 def froude_krylov_only(body, omega: float, headings_rad, rho: float, g: float) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""The validation gallery: published tank measurements beside formula, strip and 3D (docs/3d.md, "Gallery").
+"""The validation gallery: published tank measurements beside formula, strip and 3D (docs/3d.md, "Validation gallery").
 
 First set: Journée (1992), TU Delft Ship Hydromechanics Laboratory report 0909, Wigley I and II in head
 seas at Fn 0.2, 0.3, 0.4 (the table resources/journee1992_wigley_I_II_head_seas.csv, a copy of the shared

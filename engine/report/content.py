@@ -129,6 +129,7 @@ class ReportContent:
     has_formula: bool = False
     has_strip: bool = False
     roll: dict | None = None  # the Roll damping sheet's data (engine/report/roll_sheet.py), or None
+    extras: dict = field(default_factory=dict)  # {name: table} of optional columns (the 3D: engine/report/panel3d.py)
 
     @property
     def shape(self) -> tuple[int, int, int]:

@@ -22,6 +22,7 @@ import numpy as np
 
 from .. import comparison as _bands
 from . import roll_sheet
+from . import panel3d
 from .atomic import atomic_write_bytes, check_target
 from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 
@@ -115,6 +116,7 @@ def workbook(c: ReportContent):
     _charts(sheets["Charts"], sheets["Formula vs strip"], c)
     _notes(sheets["Notes"], c)
     roll_sheet.write(sheets["Roll damping"], c)  # engine/report/roll_sheet.py (issue 15)
+    panel3d.write_sheet(wb, c)  # the 3D column's sheet when a 3D result is attached (engine/report/panel3d.py)
     for sheet in wb.worksheets:
         _page(sheet, c)
     _no_formulas(wb)

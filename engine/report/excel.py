@@ -21,8 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import comparison as _bands
-from . import roll_sheet
-from . import panel3d
+from . import panel3d, roll_sheet
 from .atomic import atomic_write_bytes, check_target
 from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 

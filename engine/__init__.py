@@ -64,7 +64,18 @@ _EXPORTS = {
     "write_excel": ".report",
     "write_json": ".report",
     "write_csv": ".report",
+    # seaway (docs/seaway.md); "seaway" is the package itself, callable as the function (engine/seaway/__init__.py)
+    "seaway": ".seaway",
+    "Spectrum": ".seaway",
+    "Spreading": ".seaway",
+    "ScatterDiagram": ".seaway",
+    "operability": ".seaway",
+    "CriteriaSet": ".seaway",
+    "nordforsk_merchant": ".seaway",
+    "SeawayPoint": ".seaway",
 }
+
+_RENAMED = {"SeawayPoint": "Point"}  # public name -> the implementing module's name
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 
@@ -75,7 +86,7 @@ def __getattr__(name: str):
     except KeyError:
         raise AttributeError(f"module 'seasheet.engine' has no attribute {name!r}") from None
     module = importlib.import_module(modname, __name__)
-    value = module if name in ("constants", "variables") else getattr(module, name)
+    value = module if name in ("constants", "variables", "seaway") else getattr(module, _RENAMED.get(name, name))
     globals()[name] = value
     return value
 

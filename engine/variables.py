@@ -109,6 +109,25 @@ VARIABLES: dict[str, Variable] = {
     "formula_added_resistance": Variable(
         "Empirical added resistance per wave amplitude squared (+ opposing forward motion)", "N/m²", ("resistance_method",),
         nondim="R'"),
+    # seaway (engine/seaway): statistics in a sea state, per (froude, heading_deg) main wave direction
+    "seaway_rms": Variable("RMS √m0 of a response in the sea state (unit: the response's, response_unit)",
+                           "per response", ("response", "froude", "heading_deg"), False),
+    "seaway_significant": Variable("Significant double amplitude 4√m0 of a response in the sea state",
+                                   "per response", ("response", "froude", "heading_deg"), False),
+    "seaway_zero_crossing_period": Variable("Mean zero-up-crossing period in encounter 2π√(m0/m2)", "s",
+                                            ("response", "froude", "heading_deg"), False),
+    "mean_added_resistance": Variable("Mean added resistance in the sea state 2∫(R/ζa²)S dω (+ opposing forward motion)",
+                                      "N", ("froude", "heading_deg"), False),
+    "mean_sway_force": Variable("Mean steady sway force in the sea state (+ toward starboard)", "N",
+                                ("froude", "heading_deg"), False),
+    "mean_yaw_moment": Variable("Mean steady yaw moment in the sea state (+ bow to starboard)", "N·m",
+                                ("froude", "heading_deg"), False),
+    "power_increase": Variable("Power increase R̄_aw·V/η_D at the ship's speed", "W", ("froude", "heading_deg"), False),
+    "operability": Variable("Percentage of time every criterion is met over the scatter diagram", "%",
+                            ("froude", "heading_deg"), False),
+    "limiting_hs": Variable("Limiting significant wave height (least over the criteria)", "m",
+                            ("froude", "heading_deg", "period"), False),
+    "wave_spectrum": Variable("Wave spectrum S(ω), one-sided", "m²·s/rad", ("omega_seaway",), False),
 }
 """{name: Variable}: every labelled array a result's ``to_xarray()`` may carry."""
 

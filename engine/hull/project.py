@@ -7,7 +7,8 @@ Layout (schema 1)::
      "hull": {"name", "shape": {"kind": "wigley" | "box" | "offsets" | "particulars", ...},
               "rho", "mass": {"KG", "LCG", "kxx", "kyy", "kzz"}, "n_sections", "section_spacing"},
      "conditions": {"froude": [...], "headings_deg": [...], "wavelength_ratios": [...]},
-     "options": {StripOptions fields}}
+     "options": {StripOptions fields},
+     "seaway": {...}}   (optional: criteria, sea state, spreading, scatter file; engine/seaway/project_io.py)
 
 Saving is atomic (a temporary file in the same folder, flushed and fsynced, then ``os.replace``), so
 a failed save leaves the previous file intact. Loading a corrupt, truncated or future-version file
@@ -46,6 +47,8 @@ class Project:
         A title for the session.
     notes : str, default ""
         Free text kept with the project.
+    seaway : dict, default {}
+        The seaway entry: criteria, sea state, spreading, scatter file (engine/seaway/project_io.py).
     """
 
     hull: object
@@ -58,6 +61,8 @@ class Project:
     """A title for the session."""
     notes: str = ""
     """Free text kept with the project."""
+    seaway: dict = field(default_factory=dict)
+    """The seaway entry (criteria, sea state, spreading, scatter file): engine/seaway/project_io.py's layout."""
 
     def to_dict(self) -> dict:
         """The project as the JSON-ready dict of the project file."""
@@ -68,7 +73,7 @@ class Project:
             "name": self.name, "notes": self.notes, "hull": self.hull.to_dict(),
             "conditions": {f.name: list(getattr(self.conditions, f.name)) for f in fields(Conditions)},
             "options": {f.name: getattr(self.options, f.name) for f in fields(StripOptions)},
-        }
+        } | ({"seaway": self.seaway} if self.seaway else {})
 
 
 def save_project(hull_or_project, path) -> Path:
@@ -183,8 +188,16 @@ def project_from_dict(doc, source="project") -> Project:
         p.add("name", name, "text")
     if not isinstance(notes, str):
         p.add("notes", notes, "text")
+    seaway = doc.get("seaway", {})  # optional: files without it load as before
+    if seaway:
+        from ..seaway.project_io import from_project_dict
+
+        try:
+            from_project_dict(seaway)
+        except InputError as exc:
+            p.items.extend(exc.problems)
     p.raise_if_any()
-    return Project(hull=hull, conditions=conditions, options=options, name=name, notes=notes)
+    return Project(hull=hull, conditions=conditions, options=options, name=name, notes=notes, seaway=seaway)
 
 
 def _record(doc: dict, key: str, record, p: Problems, allowed: str):

@@ -140,6 +140,9 @@ def _run_parser(sub) -> None:
                    help="show progress on stderr even when it is not a terminal (one line per stage)")
     p.add_argument("--no-progress", dest="progress", action="store_false", help="never show progress")
     o.add_argument("-q", "--quiet", action="store_true", help="print only errors")
+    from .seaway import cli as seaway_cli  # sea state and scatter options (engine/seaway/cli.py)
+
+    seaway_cli.add_arguments(r)
 
 
 # ------------------------------------------------------------------------------------------- run
@@ -387,6 +390,9 @@ def _run(args, argv) -> int:
 
     _check_text(args)
     _check_outputs(args)  # before any long computation
+    from .seaway import cli as seaway_cli
+
+    seaway_cli.check(args)
     hull, pcond, popts, source = _load(args)
     _warn_reversed(args, hull)
     cond = _conditions(args, pcond)
@@ -434,7 +440,8 @@ def _run(args, argv) -> int:
                                        notes=notes)
     finally:
         line.finish()
-    written = []
+    content = seaway_cli.attach(args, content, hull, formula, strip)
+    written = seaway_cli.write_outputs(args, content)
     if args.xlsx:
         written.append(report.write_excel(args.xlsx, content))
     for opt, write, text in (("json", report.write_json, report.json_text), ("csv", report.write_csv, report.csv_text)):
@@ -443,8 +450,9 @@ def _run(args, argv) -> int:
             _write_stdout(text(content))
         elif path:
             written.append(write(path, content))
-    if not (args.xlsx or args.json or args.csv):
+    if not (args.xlsx or args.json or args.csv or args.seaway_json or args.seaway_csv):
         _print_table(content)
+        seaway_cli.print_summary(content)
     for path in written:
         _say(args, f"wrote {path}")
     if content.notes:

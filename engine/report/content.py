@@ -128,6 +128,7 @@ class ReportContent:
     options: list = field(default_factory=list)      # [(name, value)]
     has_formula: bool = False
     has_strip: bool = False
+    seaway: object = None                            # engine.seaway.report.SeawayReport (docs/seaway.md)
 
     @property
     def shape(self) -> tuple[int, int, int]:

@@ -112,6 +112,10 @@ def workbook(c: ReportContent):
     _comparison(sheets["Formula vs strip"], c)
     _charts(sheets["Charts"], sheets["Formula vs strip"], c)
     _notes(sheets["Notes"], c)
+    if c.seaway is not None:  # the seaway sheets (engine/seaway/excel.py)
+        from ..seaway.excel import add_sheets
+
+        add_sheets(wb, c.seaway)
     for sheet in wb.worksheets:
         _page(sheet, c)
     _no_formulas(wb)

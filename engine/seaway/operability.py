@@ -151,7 +151,7 @@ def operability(result, scatter, criteria, *, spectrum=None, spreading=None, rul
         if {p.name for p in criteria.points} - set(result.points):
             rs = ResponseSet.build(tr, criteria.points)
     else:
-        kw = {"method": method, "ar_method": ar_method}
+        kw = {"method": method, "ar_method": ar_method, "steady": False}  # no steady force is needed here
         if n_omega is not None:
             kw["n_omega"] = int(n_omega)
         tr = transfers_of(result, **kw)

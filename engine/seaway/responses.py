@@ -128,13 +128,18 @@ class ResponseSet:
 
     def moments(self, S, W) -> dict:
         """{n: (n_resp, n_speed, n_main)} for S (n_omega,) and heading weights W (n_main, n_ext)."""
-        return {n: self._mask(self.bad, W, np.einsum("rskw,w,mk->rsm", k, S, W, optimize=True))
-                for n, k in self.kernel.items()}
+        return {n: v[..., 0] for n, v in self.moments_scatter(np.asarray(S)[None, :], W).items()}
 
     def moments_scatter(self, S_t, W) -> dict:
-        """{n: (n_resp, n_speed, n_main, n_T)} for spectra S_t (n_T, n_omega)."""
-        return {n: self._mask(self.bad, W, np.einsum("rskw,tw,mk->rsmt", k, S_t, W, optimize=True), 1)
-                for n, k in self.kernel.items()}
+        """{n: (n_resp, n_speed, n_main, n_T)} for spectra S_t (n_T, n_omega): two matrix products,
+        Σ_ω then Σ_k (BLAS)."""
+        S_t = np.asarray(S_t, float)
+        out = {}
+        for n, k in self.kernel.items():
+            per_k = k @ S_t.T  # (n_resp, n_s, n_ext, n_T)
+            m = np.einsum("rskt,mk->rsmt", per_k, W)
+            out[n] = self._mask(self.bad, W, m, 1)
+        return out
 
     def mean_forces(self, S, W) -> dict:
         """{name: (n_speed, n_main)} mean steady force 2∫(F/ζa²) S dω (with spreading), SEAWAY.md (34)-(35)."""

@@ -105,10 +105,10 @@ class Spectrum:
         sb = _check_number(p, "sigma_b", sigma_b, 0.0, 0.5, "")
         if normalisation not in ("exact", "goda"):
             p.add("normalisation", normalisation, "'exact' or 'goda'")
-        if p:
-            p.raise_if_any()
-        g = max(g, 1.0)
-        tp = cls._period(p, T1, Tz, Tp, _shape_ratios("jonswap", g, sa, sb))
+        g = max(g, 1.0) if math.isfinite(g) else 3.3  # the period check below still runs with a bad γ or σ
+        ok = all(math.isfinite(v) for v in (sa, sb))
+        tp = cls._period(p, T1, Tz, Tp, _shape_ratios("jonswap", g, sa, sb) if ok else _shape_ratios("jonswap", g,
+                                                                                                   0.07, 0.09))
         p.raise_if_any()
         return cls("jonswap", hs, tp, g, sa, sb, normalisation, label="JONSWAP")
 

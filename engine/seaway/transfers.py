@@ -138,21 +138,22 @@ def _build(side, omega_run, headings, speed, froude, rao_o_run, steady_run, avai
                      float(g), float(rho), label, tuple(notes))
 
 
-def from_strip(result, method="exact", motion="free", n_omega=N_OMEGA, steady_options=None) -> Transfers:
+def from_strip(result, method="exact", motion="free", n_omega=N_OMEGA, steady_options=None, steady=True) -> Transfers:
     """The :class:`Transfers` of an ``engine.StripResult``: ``method`` 'exact', 'nsm' or 'stf' for the RAOs;
     the steady forces of the far field ('exact' or 'nsm', free body; STF uses EXACT's, it has none of its own).
 
-    A hull of a StripResult is port-starboard symmetric (strip sections are half contours)."""
+    A hull of a StripResult is port-starboard symmetric (strip sections are half contours). ``steady`` False
+    leaves the steady forces NaN (operability needs none, and the far field is the costly part)."""
     p = result.particulars
     rao_o = result.rao(method, about="O")
     sm = method if method in ("exact", "nsm") else "exact"
     notes = [f"strip: RAOs from the {method.upper()} exciting forces; steady forces {sm.upper()}, {motion} body"]
-    try:
+    if steady:
         st = result.steady(sm, motion, steady_options)
         steady = {n: getattr(st, n) for n in STEADY_NAMES}
         notes += list(st.notes)
-    except InputError:
-        raise
+    else:
+        steady = {n: np.full(result.shape, np.nan) for n in STEADY_NAMES}
     OG = p.OG if p is not None and math.isfinite(p.OG) else 0.0
     LCG = p.LCG if p is not None else 0.0
     d = p.d if p is not None else math.nan
@@ -190,7 +191,7 @@ def transfers_of(result, **kw) -> Transfers:
     if isinstance(result, Transfers):
         return result
     if hasattr(result, "kochin_inputs"):
-        return from_strip(result, **{k: v for k, v in kw.items() if k in ("method", "motion", "n_omega")})
+        return from_strip(result, **{k: v for k, v in kw.items() if k in ("method", "motion", "n_omega", "steady")})
     if hasattr(result, "rao_heave"):
         return from_formulas(result, **{k: v for k, v in kw.items() if k in ("ar_method", "n_omega")})
     raise InputError.single("result", type(result).__name__,

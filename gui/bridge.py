@@ -302,3 +302,10 @@ def cli_main(argv) -> int:
     from seasheet.engine import cli
 
     return cli.main(argv)
+
+
+# ---------------------------------------------------------------- seaway (gui/seaway_tab.py)
+
+def seaway():
+    """The engine's seaway package (spectra, statistics at points, operability; docs/seaway.md)."""
+    return engine.seaway

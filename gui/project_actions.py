@@ -133,7 +133,7 @@ class ProjectActions:
                 record = None
         project = bridge.Project()(hull=hull, conditions=record.conditions if record else bridge.Conditions()(),
                                    options=record.options if record else bridge.StripOptions()(),
-                                   name=getattr(hull, "name", ""))
+                                   name=getattr(hull, "name", ""), seaway=self.seaway_tab.project_seaway())
         fn, beta = self.selected()
         gui = {
             "hull_source": dict(self.hull_source),
@@ -206,6 +206,7 @@ class ProjectActions:
                 for i in range(combo.count()):
                     if abs(combo.itemData(i) - float(view[k])) < 1e-9:
                         combo.setCurrentIndex(i)
+        self.seaway_tab.load_project_seaway(project.seaway)  # criteria and sea state (gui/seaway_tab.py)
         self._refresh_geometry()
         self._on_edited("")
         self.update_formulas()

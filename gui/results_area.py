@@ -36,6 +36,9 @@ class ResultsArea:
         self.plot_tabs.addTab(self.sections_tab, "Sections")
         self.hull_view = HullView()
         self.plot_tabs.addTab(self.hull_view, "Hull")
+        from .seaway_tab import install  # the Seaway tab (gui/seaway_tab.py)
+
+        install(self)
         self.plot_tabs.currentChanged.connect(self._on_tab_changed)
         right = QSplitter(Qt.Vertical)
         right.addWidget(self.plot_tabs)

@@ -15,6 +15,7 @@ Flow (each module one step; equations from ../shared/SEAWAY.md, cited by number 
     encounter.py               S_e(ω_e) for plots only
 """
 
+from . import project_io
 from .analysis import SeawayResult, seaway
 from .compare import SeawayComparison, compare_sides
 from .criteria import CriteriaSet, Criterion, nordforsk_merchant
@@ -27,7 +28,7 @@ from .transfers import Transfers, from_formulas, from_strip
 
 __all__ = ["SeawayResult", "seaway", "SeawayComparison", "compare_sides", "CriteriaSet", "Criterion",
            "nordforsk_merchant", "OperabilityResult", "operability", "Point", "ScatterDiagram", "Spectrum",
-           "Spreading", "Transfers", "from_formulas", "from_strip"]
+           "Spreading", "Transfers", "from_formulas", "from_strip", "project_io"]
 
 
 class _CallableModule(type(__import__("sys"))):

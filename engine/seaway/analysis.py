@@ -36,11 +36,20 @@ class SeawayResult:
     spectrum: Spectrum
     spreading: Spreading
     W: np.ndarray
-    moments: dict
+    S: np.ndarray
+    """(n_omega,) the wave spectrum on the transfers' grid, m²·s/rad."""
     forces: dict
     coverage: float
     spreading_coverage: np.ndarray
     notes: tuple = field(default_factory=tuple)
+    _rows: dict = field(default_factory=dict, repr=False)
+
+    @property
+    def moments(self) -> dict:
+        """{n: (n_resp, n_speed, n_heading)} of every response (computed on first use)."""
+        if "all" not in self._rows:
+            self._rows["all"] = self.responses.moments(self.S, self.W)
+        return self._rows["all"]
 
     # --- the grid ------------------------------------------------------------------------------
     @property
@@ -80,9 +89,13 @@ class SeawayResult:
 
     def moment(self, name, n=0) -> np.ndarray:
         """m_n of response ``name``, (n_speed, n_heading), in (unit)²·(rad/s)ⁿ."""
-        if n not in self.moments:
+        if n not in (0, 1, 2, 4):
             raise InputError.single("n", n, "0, 1, 2 or 4")
-        return self.moments[n][self.responses.index(name)].copy()
+        if "all" in self._rows:
+            return self._rows["all"][n][self.responses.index(name)].copy()
+        if name not in self._rows:  # one response only: what an edit in the GUI needs
+            self._rows[name] = self.responses.moments_of(self.responses.index(name), self.S, self.W)
+        return self._rows[name][n].copy()
 
     def unit(self, name) -> str:
         """SI unit of response ``name``."""
@@ -185,11 +198,11 @@ class SeawayResult:
 
     def wave_density(self) -> np.ndarray:
         """(n_omega,) S(ω) of the sea state on the grid, m²·s/rad."""
-        return self.spectrum.density(self.transfers.omega)
+        return self.S.copy()
 
     def response_spectrum(self, name, speed=0) -> np.ndarray:
         """(n_heading, n_omega) response spectrum of ``name`` per unit wave frequency, (unit)²·s/rad."""
-        return self.responses.spectrum_of(name, self.wave_density(), self.W, speed)
+        return self.responses.spectrum_of(name, self.S, self.W, speed)
 
     def with_spectrum(self, spectrum) -> SeawayResult:
         """The same run, points and spreading in another sea state (no strip run, no new transfers)."""
@@ -237,7 +250,6 @@ class SeawayResult:
 def _evaluate(rs: ResponseSet, spectrum, spreading, W, cov_d, notes=()) -> SeawayResult:
     tr = rs.transfers
     S = spectrum.density(tr.omega)
-    m = rs.moments(S, W)
     forces = rs.mean_forces(S, W)
     m0_in = float(np.sum(S * tr.weights))
     total = spectrum.Hs_m**2 / 16.0
@@ -245,7 +257,7 @@ def _evaluate(rs: ResponseSet, spectrum, spreading, W, cov_d, notes=()) -> Seawa
     n = [x for x in notes if not x.startswith("sea state:")]
     n.append(f"sea state: {spectrum.describe()}; {spreading.describe()}; {100 * cov:.1f} % of the wave "
              f"spectrum's m0 lies in the transfers' range {tr.omega[0]:.3g}-{tr.omega[-1]:.3g} rad/s")
-    return SeawayResult(rs, spectrum, spreading, W, m, forces, cov, cov_d, tuple(n))
+    return SeawayResult(rs, spectrum, spreading, W, S, forces, cov, cov_d, tuple(n))
 
 
 def seaway(result, spectrum, *, spreading=None, points=None, method="exact", ar_method="liu2020",

@@ -114,9 +114,7 @@ class ResponseSet:
         steady_kernel = {n: 2.0 * np.nan_to_num(v) * q for n, v in tr.steady.items()}  # SEAWAY.md (34): factor 2
         return cls(tr, names, kernel, steady_kernel, tuple(points), bad, steady_bad)
 
-    def _mask(self, bad, W, out, extra_axes=0):
-        hit = np.einsum("...k,mk->...m", bad.astype(float), (W > 0).astype(float)) > 0
-        return np.where(hit[(...,) + (None,) * extra_axes], np.nan, out)
+
 
     def index(self, name) -> int:
         """Position of response ``name``; engine.InputError listing the names otherwise."""
@@ -127,29 +125,65 @@ class ResponseSet:
             raise InputError.single("response", name, "one of " + ", ".join(self.names)) from None
 
     def moments(self, S, W) -> dict:
-        """{n: (n_resp, n_speed, n_main)} for S (n_omega,) and heading weights W (n_main, n_ext)."""
-        return {n: v[..., 0] for n, v in self.moments_scatter(np.asarray(S)[None, :], W).items()}
+        """{n: (n_resp, n_speed, n_main)} for S (n_omega,) and heading weights W (n_main, n_ext): one matrix
+        product with the heading-weighted kernel (cached per W: an edit of Hs or Tp costs only this)."""
+        KW, hit = self._weighted(W)
+        m = KW @ np.asarray(S, float)  # (n_order, n_resp, n_s, n_main)
+        m = np.where(hit[None], np.nan, m)
+        return {n: m[i] for i, n in enumerate(self.kernel)}
+
+    def moments_of(self, i, S, W) -> dict:
+        """{n: (n_speed, n_main)} of response index ``i`` alone."""
+        KW, hit = self._weighted(W)
+        m = KW[:, i] @ np.asarray(S, float)  # (n_order, n_s, n_main)
+        m = np.where(hit[i][None], np.nan, m)
+        return {n: m[k] for k, n in enumerate(self.kernel)}
 
     def moments_scatter(self, S_t, W) -> dict:
-        """{n: (n_resp, n_speed, n_main, n_T)} for spectra S_t (n_T, n_omega): two matrix products,
-        Σ_ω then Σ_k (BLAS)."""
+        """{n: (n_resp, n_speed, n_main, n_T)} for spectra S_t (n_T, n_omega): Σ_ω first (one product over
+        the stacked kernel), then Σ_k, unless the heading-weighted kernel of W is cached already."""
         S_t = np.asarray(S_t, float)
-        out = {}
-        for n, k in self.kernel.items():
-            per_k = k @ S_t.T  # (n_resp, n_s, n_ext, n_T)
-            m = np.einsum("rskt,mk->rsmt", per_k, W)
-            out[n] = self._mask(self.bad, W, m, 1)
-        return out
+        cache = self.__dict__.get("_w_cache", {})
+        key = (W.shape, W.tobytes())
+        if key in cache:
+            KW, hit = cache[key]
+            m = KW @ S_t.T  # (n_order, n_resp, n_s, n_main, n_T)
+        else:
+            stack = np.stack([self.kernel[n] for n in self.kernel])
+            per_k = stack @ S_t.T  # (n_order, n_resp, n_s, n_ext, n_T)
+            m = np.swapaxes(np.matmul(np.swapaxes(per_k, -1, -2), W.T), -1, -2)
+            hit = (self.bad.astype(float) @ (W > 0).T.astype(float)) > 0
+        m = np.where(hit[None, ..., None], np.nan, m)
+        return {n: m[i] for i, n in enumerate(self.kernel)}
+
+    def _weighted(self, W):
+        """(Σ_k W_mk kernel_k (n_order, n_resp, n_s, n_main, n_omega), NaN mask (n_resp, n_s, n_main)) for W,
+        cached for the last two W (a spreading change builds a new one)."""
+        cache = self.__dict__.setdefault("_w_cache", {})
+        key = (W.shape, W.tobytes())
+        if key not in cache:
+            stack = np.stack([self.kernel[n] for n in self.kernel])  # (n_order, n_resp, n_s, n_ext, n_w)
+            KW = np.ascontiguousarray(np.einsum("orskw,mk->orsmw", stack, W, optimize=True))
+            hit = (self.bad.astype(float) @ (W > 0).T.astype(float)) > 0
+            if len(cache) >= 2:
+                cache.pop(next(iter(cache)))
+            cache[key] = (KW, hit)
+        return cache[key]
 
     def mean_forces(self, S, W) -> dict:
         """{name: (n_speed, n_main)} mean steady force 2∫(F/ζa²) S dω (with spreading), SEAWAY.md (34)-(35)."""
-        return {n: self._mask(self.steady_bad[n], W, np.einsum("skw,w,mk->sm", k, S, W, optimize=True))
-                for n, k in self.steady_kernel.items()}
+        out = {}
+        for n, k in self.steady_kernel.items():
+            v = (k @ S) @ W.T  # (n_s, n_main)
+            hit = (self.steady_bad[n].astype(float) @ (W > 0).T.astype(float)) > 0
+            out[n] = np.where(hit, np.nan, v)
+        return out
 
     def spectrum_of(self, name, S, W, speed=0) -> np.ndarray:
         """(n_main, n_omega) response spectrum |H|² S (heading-weighted) per unit ω, at speed index ``speed``."""
         i = self.index(name)
         q = self.transfers.weights
+        KW, hit = self._weighted(W)
         with np.errstate(invalid="ignore", divide="ignore"):
-            per = np.where(q > 0, self.kernel[0][i, speed] / q, 0.0)
-        return np.einsum("kw,w,mk->mw", per, S, W)
+            per = np.where(q > 0, KW[0, i, speed] / q, 0.0)  # (n_main, n_w)
+        return np.where(hit[i, speed][:, None], np.nan, per * np.asarray(S, float))

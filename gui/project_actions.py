@@ -133,7 +133,7 @@ class ProjectActions:
                 record = None
         project = bridge.Project()(hull=hull, conditions=record.conditions if record else bridge.Conditions()(),
                                    options=record.options if record else bridge.StripOptions()(),
-                                   name=getattr(hull, "name", ""), seaway=self.seaway_tab.project_seaway())
+                                   name=getattr(hull, "name", ""), seaway=self._seaway_entry())
         fn, beta = self.selected()
         gui = {
             "hull_source": dict(self.hull_source),
@@ -146,6 +146,11 @@ class ProjectActions:
             "view": {"froude": fn, "heading_deg": beta},
         }
         return files.project_doc(project, gui)
+
+    def _seaway_entry(self) -> dict:
+        """The Seaway tab's project entry (criteria, sea state), {} without the tab."""
+        tab = getattr(self, "seaway_tab", None)
+        return tab.project_seaway() if tab is not None else {}
 
     def save_project(self, path) -> Path:
         """Save atomically; a name without '.json' gets it (engine.load_hull reads projects by that suffix)."""
@@ -206,7 +211,8 @@ class ProjectActions:
                 for i in range(combo.count()):
                     if abs(combo.itemData(i) - float(view[k])) < 1e-9:
                         combo.setCurrentIndex(i)
-        self.seaway_tab.load_project_seaway(project.seaway)  # criteria and sea state (gui/seaway_tab.py)
+        if getattr(self, "seaway_tab", None) is not None:  # criteria and sea state (gui/seaway_tab.py)
+            self.seaway_tab.load_project_seaway(project.seaway)
         self._refresh_geometry()
         self._on_edited("")
         self.update_formulas()

@@ -80,3 +80,18 @@ def test_window_has_the_tab_and_it_follows_the_strip(window, strip):
     assert tab.strip is None  # hidden: nothing computed yet
     window.plot_tabs.setCurrentWidget(tab)
     assert tab.strip is strip and "strip" in tab.results
+
+
+def test_window_saves_and_reopens_the_criteria(make_window, strip, tmp_path):
+    import json
+
+    w = make_window()
+    w.seaway_tab.set_strip(strip)
+    row = [c.name for c in w.seaway_tab.criteria.criteria].index("RMS roll")
+    w.seaway_tab.table.item(row, 4).setText("4.5")
+    path = w.save_project(tmp_path / "p.json")
+    doc = json.loads(path.read_text(encoding="utf-8"))
+    assert doc["seaway"]["criteria"]["criteria"][row]["limit"] == 4.5
+    w2 = make_window()
+    w2.open_project(path)
+    assert w2.seaway_tab.criteria.criteria[row].limit == 4.5

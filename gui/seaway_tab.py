@@ -131,6 +131,11 @@ class SeawayTab(QWidget):
             p.addLegend(offset=(5, 5))
             grid.addWidget(p, k // 2, k % 2)
         self._polar_grid()
+        # ranges set once per redraw (autoRange below) instead of pyqtgraph's deferred auto-range, which
+        # paints every plot twice per edit; the polar's range is fixed
+        for p in (self.p_spec, self.p_sig, self.p_ar, self.p_polar):
+            p.getViewBox().disableAutoRange()
+        self.p_polar.setRange(xRange=(-118, 118), yRange=(-115, 115), padding=0)
         self._curves = {}
         split = QSplitter(Qt.Horizontal)
         split.addWidget(left)
@@ -355,6 +360,10 @@ class SeawayTab(QWidget):
                     pen = pg.mkPen(SIDE_PENS[side], width=1, style=SPEED_STYLES[k % len(SPEED_STYLES)])
                     self._curve(self.p_polar, f"op {side} {k}", pen=pen, name=f"{side} Fn {fn:g}").setData(
                         np.append(x, x[0]), np.append(y, y[0]))
+        for key, plots in (("spectra", (self.p_spec,)), ("significant", (self.p_sig, self.p_ar))):
+            if key in parts:
+                for p in plots:
+                    p.getViewBox().autoRange(padding=0.04)
         s_ar = s.mean_added_resistance[i, j]
         f_ar = self.results["formula"].mean_added_resistance[i, j]
         self.note.setText(f"{s.spectrum.describe()}; {s.spreading.describe()}. At Fn {s.froude[i]:g}, β "

@@ -172,6 +172,9 @@ def _run_parser(sub) -> None:
                    help="show progress on stderr even when it is not a terminal (one line per stage)")
     p.add_argument("--no-progress", dest="progress", action="store_false", help="never show progress")
     o.add_argument("-q", "--quiet", action="store_true", help="print only errors")
+    from .seaway import cli as seaway_cli  # sea state and scatter options (engine/seaway/cli.py)
+
+    seaway_cli.add_arguments(r)
 
 
 # ------------------------------------------------------------------------------------------- run
@@ -515,6 +518,9 @@ def _run(args, argv) -> int:
 
     _check_text(args)
     _check_outputs(args)  # before any long computation
+    from .seaway import cli as seaway_cli
+
+    seaway_cli.check(args)
     hull, pcond, popts, source = _load(args)
     hull = _keels(args, hull)
     _warn_reversed(args, hull)
@@ -572,7 +578,8 @@ def _run(args, argv) -> int:
         from seasheet.engine.report import panel3d
 
         panel3d.attach(content, table3d)
-    written = []
+    content = seaway_cli.attach(args, content, hull, formula, strip)
+    written = seaway_cli.write_outputs(args, content)
     if args.xlsx:
         written.append(report.write_excel(args.xlsx, content))
     for opt, write, text in (("json", report.write_json, report.json_text), ("csv", report.write_csv, report.csv_text)):
@@ -585,12 +592,13 @@ def _run(args, argv) -> int:
         written += engine.write_wamit(strip, args.wamit, name=hull.name)
     if args.orcaflex:
         written.append(engine.write_orcaflex(strip, args.orcaflex, name=hull.name))
-    if not (args.xlsx or args.json or args.csv or args.wamit or args.orcaflex):
+    if not (args.xlsx or args.json or args.csv or args.wamit or args.orcaflex or args.seaway_json or args.seaway_csv):
         _print_table(content)
         if table3d is not None:
             from seasheet.engine.report import panel3d
 
             print("\n" + panel3d.text_table(table3d))
+        seaway_cli.print_summary(content)
     for path in written:
         _say(args, f"wrote {path}")
     if content.notes:

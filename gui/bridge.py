@@ -361,3 +361,8 @@ def roll_user_default() -> str:
     from seasheet.engine.roll.options import USER_DEFAULT
 
     return USER_DEFAULT
+# ---------------------------------------------------------------- seaway (gui/seaway_tab.py)
+
+def seaway():
+    """The engine's seaway package (spectra, statistics at points, operability; docs/seaway.md)."""
+    return engine.seaway

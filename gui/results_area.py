@@ -41,6 +41,9 @@ class ResultsArea:
         self.roll_panel = RollPanel(self)
         self.plot_tabs.addTab(self.roll_panel, "Roll damping")
         self._opt_defaults["roll_damping"] = ("str", bridge.roll_user_default())  # user-facing default: Ikeda
+        from .seaway_tab import install  # the Seaway tab (gui/seaway_tab.py)
+
+        install(self)
         self.plot_tabs.currentChanged.connect(self._on_tab_changed)
         right = QSplitter(Qt.Vertical)
         right.addWidget(self.plot_tabs)

@@ -130,6 +130,7 @@ class ReportContent:
     has_strip: bool = False
     roll: dict | None = None  # the Roll damping sheet's data (engine/report/roll_sheet.py), or None
     extras: dict = field(default_factory=dict)  # {name: table} of optional columns (the 3D: engine/report/panel3d.py)
+    seaway: object = None                            # engine.seaway.report.SeawayReport (docs/seaway.md)
 
     @property
     def shape(self) -> tuple[int, int, int]:

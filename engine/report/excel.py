@@ -116,6 +116,10 @@ def workbook(c: ReportContent):
     _notes(sheets["Notes"], c)
     roll_sheet.write(sheets["Roll damping"], c)  # engine/report/roll_sheet.py (issue 15)
     panel3d.write_sheet(wb, c)  # the 3D column's sheet when a 3D result is attached (engine/report/panel3d.py)
+    if c.seaway is not None:  # the seaway sheets (engine/seaway/excel.py)
+        from ..seaway.excel import add_sheets
+
+        add_sheets(wb, c.seaway)
     for sheet in wb.worksheets:
         _page(sheet, c)
     _no_formulas(wb)

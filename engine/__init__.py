@@ -64,6 +64,10 @@ _EXPORTS = {
     "write_excel": ".report",
     "write_json": ".report",
     "write_csv": ".report",
+    # design-space studies (docs/study.md)
+    "StudySpec": ".study",
+    "load_study": ".study",
+    "run_study": ".study",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

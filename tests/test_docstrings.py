@@ -65,6 +65,9 @@ API = {
     "FormulaResult.to_xarray": ("seasheet.engine.formulas.result", "FormulaResult.to_xarray", "function"),
     "compare": ("seasheet.engine.comparison", "compare", "function"),
     "read_netcdf": ("seasheet.engine.dataset", "read_netcdf", "function"),
+    "StudySpec": ("seasheet.engine.study.spec", "StudySpec", "class"),
+    "load_study": ("seasheet.engine.study.spec", "load_study", "function"),
+    "run_study": ("seasheet.engine.study.run", "run_study", "function"),
 }
 
 # the names that raise engine.InputError (or another error) on bad input: their docstring says so
@@ -74,6 +77,7 @@ RAISES = {
     "wigley_hull", "box_hull", "example_hull", "load_hull", "hull_from_particulars", "save_project",
     "load_project", "Hull", "Hull.panels", "Hull.with_sections", "Hull.with_mass",
     "solve_strip", "iter_strip", "concat_results", "StripResult.steady", "compare",
+    "StudySpec", "load_study", "run_study",
 }
 # where the seed's equations or a convention apply: a Notes section
 NOTES = {
@@ -87,6 +91,7 @@ EXAMPLES = {
     "solve_section", "FarFieldOptions", "steady_forces", "solve_formulas", "wigley_hull", "example_hulls",
     "example_hull", "load_hull", "hull_from_particulars", "save_project", "load_project", "Hull",
     "Hydrostatics", "solve_strip", "StripResult.to_xarray", "compare",
+    "StudySpec", "run_study",
 }
 # the constructor does not take parameters of its own (an exception's message only)
 NO_PARAMETERS = {"RangeWarning", "Cancelled"}

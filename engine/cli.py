@@ -1,4 +1,4 @@
-"""Headless command line: ``seasheet run``, ``seasheet hydrostatics``, ``seasheet examples``.
+"""Headless command line: ``seasheet run``, ``seasheet hydrostatics``, ``seasheet examples``, ``seasheet study``.
 
 ``seasheet run`` computes the formulas and/or the strip theory for a hull over speeds × headings ×
 wavelengths and writes the Excel report, the JSON and the CSV exports (``docs/report.md``).
@@ -55,7 +55,7 @@ def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="seasheet", description="SeaSheet: ship motions in waves (headless commands).",
                                  epilog=EXIT_CODES_HELP, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--version", action="version", version=f"seasheet {engine.__version__}")
-    sub = ap.add_subparsers(dest="command", metavar="{run,hydrostatics,examples}")
+    sub = ap.add_subparsers(dest="command", metavar="{run,hydrostatics,examples,study}")
     h = sub.add_parser("hydrostatics", help="print the hydrostatics of a hull")
     src = h.add_mutually_exclusive_group(required=True)
     src.add_argument("--example", help="an example hull name (see 'seasheet examples')")
@@ -65,6 +65,9 @@ def _parser() -> argparse.ArgumentParser:
                         "'aft'); offsets tables only")
     sub.add_parser("examples", help="list the example hulls")
     _run_parser(sub)
+    from .study.cli import add_parser as _study_parser  # seasheet study SPEC.json (docs/study.md)
+
+    _study_parser(sub)
     return ap
 
 
@@ -574,6 +577,10 @@ def _main(args, argv) -> int:
             return EXIT_OK
         if args.command == "run":
             return _run(args, argv)
+        if args.command == "study":
+            from .study.cli import run_command
+
+            return run_command(args)
         _parser().print_help()
         return EXIT_OK
     except engine.InputError as exc:

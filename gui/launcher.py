@@ -5,7 +5,7 @@ from __future__ import annotations
 import os
 import sys
 
-HEADLESS = ("run", "hydrostatics", "examples")
+HEADLESS = ("run", "hydrostatics", "examples", "study")
 
 
 def _has_display() -> bool:

@@ -267,3 +267,10 @@ def test_results_write_netcdf_and_a_tidy_table(tmp_path, serial):
     assert row["quantity"] == "A33" and row["side"] == "formula" and row["units"] == "kg"
     assert float(row["value"]) == ds["A33"].values[0, 0, 0, 0, 0]
     assert json.loads(serial.to_json_table())[1]["status"] == "failed"
+
+
+def test_the_documented_example_spec_loads():
+    from pathlib import Path
+
+    spec = engine.load_study(Path(__file__).resolve().parents[1] / "docs" / "study_example.json")
+    assert spec.n_variants == 15 and spec.methods == ("formulas", "strip")  # docs/study.md cites it

@@ -302,3 +302,26 @@ def cli_main(argv) -> int:
     from seasheet.engine import cli
 
     return cli.main(argv)
+
+
+# ---------------------------------------------------------------- design-space studies (docs/study.md)
+
+def study_spec(d: dict):
+    """``engine.StudySpec`` from its JSON form (raises engine.InputError naming each field)."""
+    return engine.StudySpec.from_dict(d)
+
+
+def iter_study(spec, where: str = "pool", scheduler: str | None = None):
+    """The study as a generator of progress returning its result, on the executor ``where`` ('pool',
+    'inprocess', 'dask' at ``scheduler``), which is shut down when the generator ends or is closed."""
+    from seasheet.engine import study
+
+    with study.executor_for(where, scheduler=scheduler) as ex:
+        return (yield from study.iter_study(spec, ex))
+
+
+def study_quantities(result) -> list:
+    """[(label, unit, values (n_variant, 2 sides, n_speed, n_heading))] of a study's scalar outputs."""
+    from seasheet.engine.study import excel
+
+    return excel.quantities(result)

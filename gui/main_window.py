@@ -170,7 +170,8 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ProjectActions,
         """Stop the strip run and the sections job and wait for their threads."""
         a = self._run.shutdown(timeout_ms)
         b = self._sec_run.shutdown(timeout_ms)
-        return a and b
+        c = self.study_tab.shutdown(timeout_ms)  # the Study tab's run (gui/study_tab.py)
+        return a and b and c
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

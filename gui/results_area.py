@@ -15,6 +15,7 @@ from PySide6.QtWidgets import QComboBox, QLabel, QSizePolicy, QSplitter, QTabWid
 
 from . import bridge, curves
 from .plots import PlotTab, SectionsTab
+from .study_tab import StudyTab
 from .widgets import CompareTable, HullView
 
 N_FORMULA = 121
@@ -36,6 +37,9 @@ class ResultsArea:
         self.plot_tabs.addTab(self.sections_tab, "Sections")
         self.hull_view = HullView()
         self.plot_tabs.addTab(self.hull_view, "Hull")
+        self.study_tab = StudyTab(base=lambda: bridge.particulars_of(self.hull) if self.hull is not None else {},
+                                  open_hull=lambda h, name: self._set_hull(h, {"kind": "particulars", "name": name}, rho=h.rho))
+        self.plot_tabs.addTab(self.study_tab, "Study")  # design-space studies (gui/study_tab.py, docs/study.md)
         self.plot_tabs.currentChanged.connect(self._on_tab_changed)
         right = QSplitter(Qt.Vertical)
         right.addWidget(self.plot_tabs)

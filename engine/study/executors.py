@@ -42,13 +42,26 @@ def cpu_count() -> int:
         return max(1, os.cpu_count() or 1)
 
 
-def local_pool(workers: int | None = None) -> ProcessPoolExecutor:
-    """A process pool of ``workers`` processes (None: one per core)."""
+def single_threaded() -> None:
+    """A pool worker's start: its compiled kernels run on one thread (``numba.set_num_threads(1)``), since
+    the pool's processes are the parallelism; two workers of two threads each on two cores would only
+    contend (benchmarks/study.md)."""
+    import numba
+
+    numba.set_num_threads(1)
+
+
+def local_pool(workers: int | None = None, *, threads_per_worker: int | None = 1) -> ProcessPoolExecutor:
+    """A process pool of ``workers`` processes (None: one per core), each running its kernels on
+    ``threads_per_worker`` threads (None: numba's default, every core)."""
     n = cpu_count() if workers is None else workers
     if not (isinstance(n, int) and not isinstance(n, bool) and 1 <= n <= 1024):
         raise InputError.single("workers", workers, "a whole number of worker processes from 1 to 1024")
+    if threads_per_worker not in (None, 1):
+        raise InputError.single("threads_per_worker", threads_per_worker, "1 or None (numba's default)")
     method = "forkserver" if sys.platform.startswith("linux") else "spawn"
-    return ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context(method))
+    return ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context(method),
+                               initializer=single_threaded if threads_per_worker == 1 else None)
 
 
 def dask_client(address: str):

@@ -67,8 +67,12 @@ def iter_study(spec, executor=None, *, out=None, in_flight: int | None = None):
             while queue or pending:
                 while queue and len(pending) < limit:
                     v = queue.pop()
-                    # looked up at call time: the module's function (tests count calls through it)
-                    pending[ex.submit(run_one.run_variant, spec, v)] = v.index
+                    try:  # looked up at call time: the module's function (tests count calls through it)
+                        pending[ex.submit(run_one.run_variant, spec, v)] = v.index
+                    except Exception as exc:  # noqa: BLE001 - a broken pool refuses work: each variant says so
+                        results[v.index] = _executor_failure(v.index, exc)
+                        yield Progress(len(results), total, f"variant {v.index} failed")
+                        continue
                     if isinstance(ex, InProcess):
                         break  # it ran at submit: report it before starting the next
                 finished, _ = wait(list(pending), timeout=TICK_S, return_when=FIRST_COMPLETED)

@@ -274,3 +274,12 @@ def test_the_documented_example_spec_loads():
 
     spec = engine.load_study(Path(__file__).resolve().parents[1] / "docs" / "study_example.json")
     assert spec.n_variants == 15 and spec.methods == ("formulas", "strip")  # docs/study.md cites it
+
+
+def test_lcb_over_l_sets_lcb_and_a_level_trim():
+    spec = engine.StudySpec(variants={"kind": "table", "parameters": {"LCB/L": [-0.015, 0.01]}}, base=BASE)
+    for v in make_variants(spec):
+        h = build_hull(spec, v)
+        lcb = h.hydrostatics().lcb
+        assert lcb / h.particulars.L == pytest.approx(v.get("LCB/L"), rel=1e-6)  # the synthesis puts LCB at the LCF
+        assert h.particulars.LCG == pytest.approx(lcb, rel=1e-6)

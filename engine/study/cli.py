@@ -14,7 +14,7 @@ import time
 from pathlib import Path
 
 EPILOG = """\
-outputs (in --out, default SPEC's name + '-study' beside it):
+outputs (in --out, default SPEC's file name + '-study' in the current folder):
   study.json, variants/   the spec and one file per finished variant: run again to resume
   study.nc                the labelled dataset over 'variant' (NetCDF-3; engine.read_netcdf reads it)
   study.csv               the tidy table: one row per value
@@ -40,7 +40,7 @@ def add_parser(sub) -> None:
                                    "results (NetCDF, CSV, Excel) to --out.",
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     s.add_argument("spec", metavar="SPEC.json", help="the study specification (JSON)")
-    s.add_argument("--out", metavar="DIR", help="folder of the partial and final results (default: SPEC-study)")
+    s.add_argument("--out", metavar="DIR", help="folder of the partial and final results (default: ./SPEC-study)")
     where = s.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS", help="a Dask scheduler's address (tcp://host:8786): run "
                        "the variants on that cluster")
@@ -69,7 +69,7 @@ def run_command(args) -> int:
     from .spec import load_study
 
     spec = load_study(args.spec)
-    out = Path(args.out) if args.out else Path(args.spec).with_name(Path(args.spec).stem + "-study")
+    out = Path(args.out) if args.out else Path.cwd() / (Path(args.spec).stem + "-study")
     if args.scheduler:
         kind, kw = "dask", {"scheduler": args.scheduler}
     elif args.in_process:

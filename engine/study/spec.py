@@ -104,7 +104,7 @@ class Variants:
                 continue
             if self.kind == "lhs" and (len(values) != 2 or not values[0] < values[1]):
                 p.add(pf, list(values), "a range [low, high] with low < high")
-            if self.kind != "lhs" and name not in ("xf",) and any(v <= 0 for v in values):
+            if self.kind != "lhs" and name not in ("xf", "LCB/L") and any(v <= 0 for v in values):
                 p.add(pf, list(values), "values > 0")
         for a, b in (("B", "L/B"), ("d", "B/d")):
             if a in names and b in names:

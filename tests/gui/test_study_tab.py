@@ -70,3 +70,16 @@ def test_the_window_has_the_study_tab_and_opens_a_variant(make_window, qtbot):
     tab.open_selected()
     assert w.hull.name == "GUI study variant 0"
     assert w.hull.particulars.Cb == pytest.approx(tab.result.variants[0].get("Cb"), rel=1e-9)
+
+
+def test_cancel_stops_the_study_between_variants(qtbot):
+    from seasheet.gui.study_tab import StudyTab
+
+    tab = StudyTab(base=lambda: dict(BASE))
+    qtbot.addWidget(tab)
+    small(tab, n=40)
+    tab.controller.progress.connect(lambda *_: tab.controller.cancel())  # cancel at the first progress
+    with qtbot.waitSignal(tab.controller.cancelled, timeout=120000):
+        assert tab.run()
+    qtbot.waitUntil(lambda: not tab.controller.running(), timeout=60000)
+    assert tab.result is None and tab.status.text() == "cancelled" and tab.run_button.isEnabled()

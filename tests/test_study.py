@@ -153,15 +153,15 @@ def test_the_spec_names_every_field_that_is_wrong():
            "outputs": {"seastate": {"Hs_m": [-3], "Tp_s": [9]}, "operability": {}}}
     with pytest.raises(engine.InputError) as err:
         engine.StudySpec.from_dict(bad)
-    fields = {p.field for p in err.value.problems}
-    assert {"conditions.froude", "outputs.operability"} <= fields
+    fields = {p.field for p in err.value.problems}  # all of them in one error, none twice
+    assert fields == {"conditions.froude", "outputs.operability", "variants.n", "variants.seed",
+                      "variants.parameters.Cb", "variants.parameters.Cx", "base.particulars.L", "methods"}
     bad.pop("conditions")
     bad["outputs"] = {"seastate": {"Hs_m": [-3], "Tp_s": [9]}}
     with pytest.raises(engine.InputError) as err:
         engine.StudySpec.from_dict(bad)
     fields = {p.field for p in err.value.problems}
-    assert {"variants.n", "variants.seed", "variants.parameters.Cb", "variants.parameters.Cx", "base.particulars.L",
-            "methods", "outputs.seastate.Hs_m"} <= fields
+    assert "outputs.seastate.Hs_m" in fields and "conditions" not in fields
     with pytest.raises(engine.InputError) as err:
         engine.StudySpec.from_dict({"variant": {}})
     assert [p.field for p in err.value.problems] == ["variant"]

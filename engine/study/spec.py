@@ -314,24 +314,30 @@ class StudySpec:
             p.items.extend(exc.problems)
         methods = tuple(self.methods) if isinstance(self.methods, (list, tuple)) else (self.methods,)
         conv["methods"] = methods
-        p.raise_if_any()
+        conv.setdefault("outputs", ())  # the outputs' own problems are already in p
+        failed = {pr.field.split(".")[0] for pr in p.items}  # reported once, not again as the wrong type
         for k, v in conv.items():
             object.__setattr__(self, k, v)
-        self.validate()
+        p.items.extend(self._problems(skip=failed).items)
+        p.raise_if_any()
 
     def validate(self) -> StudySpec:
         """Check the whole spec; every problem names its field. Returns ``self``."""
+        self._problems().raise_if_any()
+        return self
+
+    def _problems(self, skip=frozenset()) -> Problems:
         p = Problems()
-        if not isinstance(self.variants, Variants):
+        if "variants" not in skip and not isinstance(self.variants, Variants):
             p.add("variants", self.variants, "a grid, lhs or table of parameters")
-        if not isinstance(self.base, Base):
+        if "base" not in skip and not isinstance(self.base, Base):
             p.add("base", self.base, "the base of the variants (particulars, hull or example)")
         if isinstance(self.variants, Variants) and isinstance(self.base, Base):
             self.base.check(p)
             self.variants.check(p, self.base.kind)
-        if not isinstance(self.conditions, Conditions):
+        if "conditions" not in skip and not isinstance(self.conditions, Conditions):
             p.add("conditions", self.conditions, "an engine.Conditions (froude, headings_deg, wavelength_ratios)")
-        if not isinstance(self.strip_options, StripOptions):
+        if "strip_options" not in skip and not isinstance(self.strip_options, StripOptions):
             p.add("strip_options", self.strip_options, "an engine.StripOptions")
         if not self.methods or any(m not in METHODS for m in self.methods) or len(set(self.methods)) != len(self.methods):
             p.add("methods", list(self.methods), "one or both of 'formulas', 'strip', each once")
@@ -339,8 +345,7 @@ class StudySpec:
             p.add("name", self.name, "a text")
         for out in self.outputs:
             out.check(p, self)
-        p.raise_if_any()
-        return self
+        return p
 
     # --- what follows from the spec ----------------------------------------------------------------
     @property

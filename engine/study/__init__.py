@@ -4,7 +4,8 @@ docs/study.md describes the spec, the executors, resuming and the outputs. The m
 spec.py (the record and its JSON), variants.py (the variants and their hulls), scaled.py (a loaded hull
 scaled in L, B, d), outputs.py (what is kept per variant), seastate.py (the spectrum of the mean added
 resistance), run_one.py (one variant), executors.py (where they run), store.py (partial results on
-disk), run.py (the driver loop), result.py (the labelled dataset, NetCDF, CSV), excel.py (the workbook).
+disk), run.py (the driver loop), result.py (the labelled dataset, NetCDF, CSV), excel.py (the workbook),
+cli.py (``seasheet study``).
 """
 
 from __future__ import annotations

@@ -87,6 +87,10 @@ _EXPORTS = {
     "CriteriaSet": ".seaway",
     "nordforsk_merchant": ".seaway",
     "SeawayPoint": ".seaway",
+    # design-space studies (docs/study.md)
+    "StudySpec": ".study",
+    "load_study": ".study",
+    "run_study": ".study",
 }
 
 _RENAMED = {"SeawayPoint": "Point"}  # public name -> the implementing module's name

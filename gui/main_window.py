@@ -176,11 +176,12 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, Proj
         self.status.setToolTip(text)
 
     def shutdown_workers(self, timeout_ms: int = 60000) -> bool:
-        """Stop the strip run, the sections job and an import, and wait for their threads."""
+        """Stop the strip run, the sections job, an import and a study, and wait for their threads."""
         a = self._run.shutdown(timeout_ms)
         b = self._sec_run.shutdown(timeout_ms)
         c = self._imp_run.shutdown(timeout_ms)
-        return a and b and c
+        d = self.study_tab.shutdown(timeout_ms)  # the Study tab's run (gui/study_tab.py)
+        return a and b and c and d
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

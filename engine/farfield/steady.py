@@ -12,7 +12,6 @@ import weakref
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.fft
 
 from ..constants import resolve
 from ..errors import InputError, Problems
@@ -444,8 +443,17 @@ def fourier_coefficients(values_theta, xq, nu, n_terms):
     """
     M = values_theta.shape[-1] + 1
     g = values_theta * np.exp(1j * np.asarray(nu)[..., None] * xq)
-    c = scipy.fft.dst(g, type=1, axis=-1) / M
+    c = _dst1(g) / M
     return c[..., :n_terms]
+
+
+def _dst1(x):
+    """The DST-I along the last axis, y_k = 2 Σ_j x_j sin(π(j+1)(k+1)/(n+1)) (scipy.fft.dst type 1), by
+    numpy's FFT of the odd extension [0, x, 0, −x reversed] (length 2(n+1)): y = i·FFT[1:n+1]. numpy's FFT
+    keeps scipy (0.25 s to import) out of the run; the two agree to 4e-16 of the largest value."""
+    z = np.zeros(x.shape[:-1] + (1,), dtype=complex)
+    n = x.shape[-1]
+    return 1j * np.fft.fft(np.concatenate([z, x, z, -x[..., ::-1]], axis=-1), axis=-1)[..., 1:n + 1]
 
 
 def _shift(a, j):

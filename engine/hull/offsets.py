@@ -25,7 +25,6 @@ import re
 from pathlib import Path
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 from .. import limits
 from ..errors import InputError, Problems
@@ -34,6 +33,14 @@ from .spacing import interp_at, resample_polyline
 from .validate import check_section, finite_number
 
 _M = 101  # points per resampled native section
+
+
+def PchipInterpolator(*args, **kwargs):  # noqa: N802  (the scipy class's name, imported on first use)
+    """scipy.interpolate.PchipInterpolator, imported when an offsets hull is built (scipy.interpolate
+    costs about 0.5 s to import; an analytic hull never needs it)."""
+    from scipy.interpolate import PchipInterpolator as pchip
+
+    return pchip(*args, **kwargs)
 
 
 # --- geometry --------------------------------------------------------------------------------------

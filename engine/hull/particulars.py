@@ -19,16 +19,29 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy import optimize, special
 
 from ..errors import InputError, Problems
 from ..model import Particulars
 from .analytic import EtaShape, check_dims
 
 
+def _special():
+    """scipy.special, imported on first use (it costs about 0.25 s; a hull of another kind never needs it)."""
+    from scipy import special
+
+    return special
+
+
+def _brentq(*args, **kwargs):
+    """scipy.optimize.brentq, imported on first use (scipy.optimize costs about 0.5 s to import)."""
+    from scipy import optimize
+
+    return optimize.brentq(*args, **kwargs)
+
+
 def _sigma(p: float) -> float:
     """Area coefficient of the superellipse quadrant (1 − ζ^p)^{1/p}."""
-    return float(math.exp(2.0 * special.gammaln(1.0 + 1.0 / p) - special.gammaln(1.0 + 2.0 / p)))
+    return float(math.exp(2.0 * _special().gammaln(1.0 + 1.0 / p) - _special().gammaln(1.0 + 2.0 / p)))
 
 
 def _half_moment(A: float) -> float:
@@ -67,8 +80,8 @@ class ParticularsShape(EtaShape):
             self.p = P_MAX
             notes.append(f"Cb/Cw = {sigma:.5f}: sections are superellipses with p = {P_MAX:g} (σ = {_sigma(P_MAX):.5f})")
         else:
-            self.p = float(math.exp(optimize.brentq(lambda q: _sigma(math.exp(q)) - sigma, math.log(0.5),
-                                                    math.log(P_MAX), xtol=1e-14)))
+            self.p = float(math.exp(_brentq(lambda q: _sigma(math.exp(q)) - sigma, math.log(0.5),
+                                            math.log(P_MAX), xtol=1e-14)))
         a = 0.5 * self.L
         dmax = min(Cw - 0.5, 1.0 - Cw) * (1.0 - 1e-9)
 
@@ -78,7 +91,7 @@ class ParticularsShape(EtaShape):
         lo, hi = lcf_of(-dmax), lcf_of(dmax)
         self.xi_m = 0.0
         if lo <= lcf <= hi:  # fuller or finer ends, maximum breadth at midship
-            delta = optimize.brentq(lambda t: lcf_of(t) - lcf, -dmax, dmax, xtol=1e-15) if dmax > 0 else 0.0
+            delta = _brentq(lambda t: lcf_of(t) - lcf, -dmax, dmax, xtol=1e-15) if dmax > 0 else 0.0
             Af, Aa = Cw + delta, Cw - delta
             self.n_f, self.n_a = Af / (1.0 - Af), Aa / (1.0 - Aa)
         else:  # equal ends, the maximum breadth moved to ξ_m: LCF/a = ξ_m (1 − Cw)/(2 − Cw)
@@ -149,7 +162,7 @@ class ParticularsShape(EtaShape):
                        for i in range(k + 1))
 
         h0 = _sigma(p)  # ∫ h dζ
-        h1 = special.beta(2.0 / p, 1.0 / p + 1.0) / p  # ∫ ζ h dζ
+        h1 = _special().beta(2.0 / p, 1.0 / p + 1.0) / p  # ∫ ζ h dζ
         w0, w1, w2, w3 = wint(0, 1), wint(1, 1), wint(2, 1), wint(0, 3)
         return {"volume": 2.0 * a * b * d * w0 * h0, "lcb": a * w1 / w0, "ob": d * h1 / h0,
                 "aw": 2.0 * a * b * w0, "lcf": a * w1 / w0, "it": (2.0 / 3.0) * a * b**3 * w3,

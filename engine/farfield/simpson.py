@@ -83,9 +83,15 @@ class Panels:
         m = np.empty(z.shape + (3,), dtype=complex)
         small = np.abs(z) < SMALL_KH
         zs = z[small]
-        if zs.size:  # (A.12)-(A.16) carried to N_SERIES terms
-            powers = zs[:, None] ** np.arange(N_SERIES)  # (n_small, N_SERIES)
-            m[small] = powers @ _SERIES_COEF.T
+        if zs.size:  # (A.12)-(A.16) carried to N_SERIES terms, by Horner's rule in z
+            ser = np.empty(zs.shape + (3,), dtype=complex)
+            for j in range(3):
+                acc = np.full(zs.shape, _SERIES_COEF[j, -1], dtype=complex)
+                for c in _SERIES_COEF[j, -2::-1]:
+                    acc *= zs
+                    acc += c
+                ser[:, j] = acc
+            m[small] = ser
         zl = z[~small]
         if zl.size:  # (143)-(144), (A.7)-(A.11): the analytic moments
             ez = np.exp(zl)

@@ -301,6 +301,12 @@ class StripOptions:
         Hull ends: ``'include'`` adds end-wall and transom terms where an end is immersed;
         ``'closed'`` also closes symmetric hulls with zero-area ends; ``'seed'`` gives seed 001's
         closed-end sums exactly (docs/strip.md, "Ends").
+    frequency_grid : int, default 0
+        0: the 2D sections are solved at every encounter frequency of the run (direct). N (8 to 2000):
+        they are solved at N encounter wavenumbers evenly spaced in log K over the run's range and
+        interpolated (cubic in log K) to every condition, as PDStrip does: faster for dense grids, with
+        the small error measured in docs/strip.md ("Frequency grid"). A run with at most N distinct
+        encounter frequencies is solved directly.
 
     Raises
     ------
@@ -316,6 +322,8 @@ class StripOptions:
     roll_damping_ratio: float = _f("-", "Linear viscous roll damping as a fraction of critical (0: off)", 0.0)
     end_terms: str = _f("-", "Hull ends: 'include' end walls and transom terms where an end is immersed; "
                         "'closed' also closes symmetric zero-area-ended hulls; 'seed': seed 001's sums", "include")
+    frequency_grid: int = _f("-", "0: solve the sections at every encounter frequency (direct); N: at N frequencies, "
+                             "interpolated in between (docs/strip.md, Frequency grid)", 0)
 
     def __post_init__(self):
         p = Problems()
@@ -332,6 +340,9 @@ class StripOptions:
         r = self.roll_damping_ratio
         if not (isinstance(r, (int, float)) and math.isfinite(r) and 0.0 <= r < 1.0):
             p.add("roll_damping_ratio", r, "a fraction of critical damping in [0, 1)")
+        n = self.frequency_grid
+        if not (isinstance(n, (int, np.integer)) and not isinstance(n, bool) and (n == 0 or 8 <= n <= 2000)):
+            p.add("frequency_grid", n, "0 (direct, the default) or a whole number of grid frequencies from 8 to 2000")
         p.raise_if_any()
 
 

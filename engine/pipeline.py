@@ -138,6 +138,7 @@ class StripPlan:
     failures: tuple  # ((i_speed, i_heading, i_wavelength), reason) of the failed conditions
     chunks: tuple  # index arrays into the flat conditions, one 2D batch each (memory-bounded)
     notes: tuple  # notes of the run that depend only on this plan
+    k_grid: np.ndarray | None = None  # frequency-grid mode: the grid wavenumbers (engine.bem2d.grid), else None
 
     @property
     def steps(self) -> int:
@@ -188,6 +189,13 @@ def prepare(hull, conditions, options=None, rho=None, g=None) -> StripPlan:
     todo = np.flatnonzero(~failed)
     chunk = max(1, _CHUNK_ELEMENTS // max(1, panels.n_sections * panels.n_panels**2))
     chunks = tuple(todo[ic * chunk:(ic + 1) * chunk] for ic in range(max(1, math.ceil(todo.size / chunk))))
+    # frequency-grid mode: one log-even K grid over the whole run (every chunk interpolates on it)
+    k_grid = _k_grid(omega[todo] ** 2 / g, options.frequency_grid) if options.frequency_grid else None
+    notes = _plan_notes(hull, options, respaced, walls, include, closed, grid.headings_deg)
+    if k_grid is not None:
+        notes += (f"StripOptions.frequency_grid={options.frequency_grid}: the 2D sections were solved at "
+                  f"{k_grid.size} encounter wavenumbers K = {k_grid[0]:.4g}…{k_grid[-1]:.4g} 1/m (log-even) and "
+                  "interpolated in log K to every condition (docs/strip.md, Frequency grid)",)
 
     return StripPlan(
         hull=hull, options=options, rho=rho, g=g, respaced=respaced, particulars=part, hydrostatics=hs, L=L,
@@ -195,7 +203,14 @@ def prepare(hull, conditions, options=None, rho=None, g=None) -> StripPlan:
         froude=grid.froude, headings_deg=grid.headings_deg, wavelength_ratios=grid.wavelength_ratios, U=U,
         beta=beta, k0=k0,
         omega0=omega0, omega=omega, region=region, failed=failed, failures=failures, chunks=chunks,
-        notes=_plan_notes(hull, options, respaced, walls, include, closed, grid.headings_deg))
+        notes=notes, k_grid=k_grid)
+
+
+def _k_grid(K, n):
+    """The grid wavenumbers of StripOptions.frequency_grid = n for the run's encounter wavenumbers K."""
+    from .bem2d.grid import wavenumber_grid  # engine.bem2d loads the compiled solver: only when asked
+
+    return wavenumber_grid(K, n)
 
 
 def _plan_notes(hull, options, respaced, walls, include, closed, headings_deg=()) -> tuple[str, ...]:
@@ -284,7 +299,8 @@ def solve_sections(plan: StripPlan):
         beta_solve = np.where(neg, beta[idx] + np.pi, beta[idx])
         K = omega[idx] ** 2 / g
         try:
-            sol = solve_batch(plan.panels, K, k0=k0[idx], beta=beta_solve, irregular=options.irregular_frequencies)
+            sol = solve_batch(plan.panels, K, k0=k0[idx], beta=beta_solve, irregular=options.irregular_frequencies,
+                              **({} if plan.k_grid is None else {"k_grid": plan.k_grid}))
         except InputError:
             raise
         except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:

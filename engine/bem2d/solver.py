@@ -56,6 +56,7 @@ import numpy as np
 
 from .. import constants
 from ..errors import Problems
+from . import grid as _grid
 from .influence import assemble_fused, rankine_segment, section_groups, wave_fc_fs, wave_geometry
 from .kochin import diffraction_kochin, diffraction_sources, nsm_kochin, radiation_kochin
 
@@ -277,15 +278,17 @@ def default_fs_points(n_panels: int) -> int:
     return max(4, n_panels // 6)
 
 
-def solve_batch(panels, K, *, k0=None, beta=None, irregular="remove", g=None, n_fs_points=None):
+def solve_batch(panels, K, *, k0=None, beta=None, irregular="remove", g=None, n_fs_points=None, k_grid=None):
     """Solve radiation (modes 1-4) and, with k0 and beta, direct diffraction for every section and K.
 
     panels: engine.geometry.PanelSet; K: (n_freq,) encounter wavenumbers ω²/g (1/m), +inf for the
     high-frequency limit; k0, beta: (n_freq,) incident wavenumber (1/m) and heading (rad) per entry for
     (22)-(24), or None (radiation only); irregular: "remove" or "keep"; g: gravity for ω = √(gK) in
     ``damping`` (None: engine.constants.G); n_fs_points: interior free-surface points per half section
-    for "remove" (None: ``default_fs_points(N)``). Invalid input raises engine.InputError.
-    Returns a :class:`BatchSolution` (definitions in this module's docstring).
+    for "remove" (None: ``default_fs_points(N)``); k_grid: None (the direct solution at every K) or
+    ascending, log-evenly spaced wavenumbers spanning every finite K: the frequency-grid mode of
+    :mod:`engine.bem2d.grid` (the solution operators at k_grid, interpolated in log K). Invalid input raises
+    engine.InputError. Returns a :class:`BatchSolution` (definitions in this module's docstring).
     """
     K, k0, beta = _validate(panels, K, k0, beta, irregular)
     g = constants.G if g is None else float(g)
@@ -316,16 +319,20 @@ def solve_batch(panels, K, *, k0=None, beta=None, irregular="remove", g=None, n_
         ok = ok[np.argsort(K[ok], kind="stable")]  # equal K values land in one chunk
         per_k = live.size * (N + M) * (N + 1)
         chunk = max(1, _CHUNK_ELEMENTS // per_k)
+        ops = None if k_grid is None else (_grid_operators(prep, prep_reg, np.asarray(k_grid, float)), k_grid)
         for start in range(0, ok.size, chunk):
             sel = ok[start:start + chunk]
             fin = np.isfinite(K[sel])
             need = fin & np.any(K[sel][:, None] > FS_RAMP[0] * prep.irregular_bound[None, :], axis=1)
             groups = ((sel[need], prep, True), (sel[fin & ~need], prep_reg, True), (sel[~fin], prep_reg, False))
+            if ops is not None:  # grid mode: every finite K from the interpolated operators
+                groups = ((sel[fin], prep_reg, True), (sel[~fin], prep_reg, False))
             for part, pp, use_fin in groups:
                 if part.size == 0:
                     continue
                 res = _solve_part(pp, K[part], None if k0 is None else k0[part],
-                                  None if beta is None else beta[part], use_fin, pp.M > 0 and use_fin)
+                                  None if beta is None else beta[part], use_fin, pp.M > 0 and use_fin,
+                                  ops if use_fin else None)
                 failed[part[res["bad"]]] = True
                 ix = np.ix_(part, live)
                 phi[ix] = res["phi"]
@@ -350,21 +357,59 @@ def solve_batch(panels, K, *, k0=None, beta=None, irregular="remove", g=None, n_
                          k0=k0, beta=beta, g=g, irregular=irregular)
 
 
-def _solve_part(prep, K, k0, beta, finite, least_squares):
+def _weight_fs_rows(prep, mats, K):
+    """Weight the interior free-surface rows of the matrices in place (see _Prepared.fs_weight)."""
+    N = prep.N
+    w = prep.fs_weight(K)[:, :, None, None]
+    for S, A in mats.values():
+        S[..., N:, :] *= w
+        A[..., N:, :] *= w
+
+
+def _grid_operators(prep, prep_reg, k_grid):
+    """The solution operators T = A⁺S per symmetry class at the grid wavenumbers, {key: (n, ns, N, N)},
+    each grid K with the rows the direct solver would use there; cached on ``prep`` per grid."""
+    cache = prep.__dict__.setdefault("_grid_ops", {})
+    tag = k_grid.tobytes()
+    if tag in cache:
+        return cache[tag]
+    cache.clear()
+    ns, N = prep.v_sym.shape[0], prep.N
+    ops = {key: np.empty((k_grid.size, ns, N, N), complex) for key in ("sym", "anti")}
+    need = np.any(k_grid[:, None] > FS_RAMP[0] * prep.irregular_bound[None, :], axis=1)
+    for mask, pp in ((need, prep), (~need, prep_reg)):
+        ii = np.flatnonzero(mask)
+        chunk = max(1, _CHUNK_ELEMENTS // (ns * (N + pp.M) * (N + 1)))
+        for start in range(0, ii.size, chunk):
+            sel = ii[start:start + chunk]
+            mats = pp.matrices(k_grid[sel])
+            if pp.M > 0:
+                _weight_fs_rows(pp, mats, k_grid[sel])
+            for key, (S, A) in mats.items():
+                if pp.M > 0:  # least squares through the normal equations, as _solve
+                    AH = np.conj(np.swapaxes(A, -1, -2))
+                    ops[key][sel] = np.linalg.solve(AH @ A, AH @ S)
+                else:
+                    ops[key][sel] = np.linalg.solve(A, S)
+    cache[tag] = ops
+    return ops
+
+
+def _solve_part(prep, K, k0, beta, finite, least_squares, grid=None):
     """One chunk of entries (all finite K > 0, or all K = inf) for every live section.
 
     Entries that share K (several headings at U = 0, say) share the influence matrices and one
     factorisation: their diffraction right-hand sides become extra columns of that K's system.
+    ``grid`` = (operators, k_grid): the frequency-grid mode (engine.bem2d.grid), finite K only.
     """
     nk, N = K.shape[0], prep.N
     uK, inv = np.unique(K, return_inverse=True)
     nu = uK.size
-    mats = prep.matrices(uK) if finite else prep.rankine_only(nu)
-    if least_squares:  # weight the interior free-surface rows (see _Prepared.fs_weight)
-        w = prep.fs_weight(uK)[:, :, None, None]
-        for S, A in mats.values():
-            S[..., N:, :] *= w
-            A[..., N:, :] *= w
+    mats = None
+    if grid is None:
+        mats = prep.matrices(uK) if finite else prep.rankine_only(nu)
+        if least_squares:  # weight the interior free-surface rows (see _Prepared.fs_weight)
+            _weight_fs_rows(prep, mats, uK)
     counts = np.bincount(inv, minlength=nu)
     order = np.argsort(inv, kind="stable")
     slot = np.empty(nk, int)
@@ -384,7 +429,10 @@ def _solve_part(prep, K, k0, beta, finite, least_squares):
         rhs["anti"][inv, :, :, 2 + slot] = vS / Dsafe
     bad_u = np.zeros(nu, bool)
     sol = {}
-    for key in ("sym", "anti"):
+    if grid is not None:
+        T = _grid.interpolate(grid[0], grid[1], uK)
+        sol = {key: T[key] @ rhs[key] for key in ("sym", "anti")}
+    for key in () if grid is not None else ("sym", "anti"):
         S, A = mats[key]
         try:
             sol[key] = _solve(S, A, rhs[key], least_squares)

@@ -140,10 +140,17 @@ class KochinEvaluator:
 
 
 def _stacked_matmul(a, b):
-    """a[i] @ b[i] for each i, by numpy's own einsum loop rather than BLAS: on the shared, oversubscribed
-    machine multi-threaded OpenBLAS took 1-400 ms (median 380 ms) for a product einsum does in a steady
-    15 ms (benchmarks/farfield.md)."""
-    return np.einsum("nij,njk->nik", a, b)
+    """a[i] @ b[i] for each i, not by BLAS: on the shared, oversubscribed machine multi-threaded OpenBLAS
+    took 1-400 ms (median 380 ms) for a product einsum does in a steady 15 ms (benchmarks/farfield.md); the
+    compiled single-thread loop of engine.farfield._matmul does it in about a fifth of einsum's time
+    (benchmarks/profile.md), with einsum as the fallback where numba is not available."""
+    try:
+        from ._matmul import stacked_matmul
+    except ImportError:  # pragma: no cover - no numba: numpy's einsum loop
+        return np.einsum("nij,njk->nik", a, b)
+    a = np.ascontiguousarray(a, dtype=complex)
+    b = np.ascontiguousarray(b, dtype=complex)
+    return stacked_matmul(a, b, np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex))
 
 
 def _exp_grid(k, b):

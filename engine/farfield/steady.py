@@ -422,18 +422,16 @@ def _layout_unguarded(w: _Waves, opts: FarFieldOptions, k_far: float, cut):
 
 
 def _theta_interpolation(panels, M: int):
-    """(M−1, n_x) matrix giving Q(cos θ_m), θ_m = mπ/M (m = 1…M−1), from station values (piecewise
-    quadratic as the Simpson rule assumes; zero outside the stations)."""
+    """Q(cos θ_m), θ_m = mπ/M (m = 1…M−1), from station values (piecewise quadratic as the Simpson rule
+    assumes; zero outside the stations) as a 3-point stencil: columns (M−1, 3), weights (M−1, 3), and the
+    points cos θ_m. Q(cos θ_m) = Σ_c weights[m, c] Q[columns[m, c]] (the rows of a sparse (M−1, n_x) matrix)."""
     xq = np.cos(np.arange(1, M) * np.pi / M)
     x = panels.x
     p = np.clip(np.searchsorted(panels.hi, xq), 0, panels.H.size - 1)
     inside = (xq >= x[0]) & (xq <= x[-1])
     sig = (xq - panels.lo[p]) / panels.H[p]
     rows = np.einsum("qj,qji->qi", sig[:, None] ** np.arange(3)[None, :], panels.vinv[p])  # (M−1, 3)
-    P = np.zeros((xq.size, x.size))
-    for c in range(3):
-        np.add.at(P, (np.arange(xq.size), panels.nodes[p, c]), np.where(inside, rows[:, c], 0.0))
-    return P, xq
+    return panels.nodes[p], np.where(inside[:, None], rows, 0.0), xq
 
 
 def fourier_coefficients(values_theta, xq, nu, n_terms):
@@ -751,7 +749,11 @@ def _tails(panels, nu, Dq, Dm, Rq, Rm, ell, meth, free, opts: FarFieldOptions):
     grid = np.where(has, tail_grid(terms.max(axis=1)), 0)  # (n,)
     fm = free[None, :, None]
     for Mth in np.unique(grid[has]):
-        P, xq = _theta_interpolation(panels, int(Mth))
+        cols, wts, xq = _theta_interpolation(panels, int(Mth))
+
+        def at_theta(Y, cols=cols, wts=wts):  # (n_s, 2, n_x) station values -> (n_s, 2, M−1) at cos θ_m
+            return np.sum(Y[..., cols] * wts, axis=-1)
+
         members = np.flatnonzero(grid == Mth)
         step = max(1, int(_CHUNK * 1024 // Mth))  # bounds memory: (step, 4, M) complex per array
         for start in range(0, members.size, step):
@@ -759,10 +761,10 @@ def _tails(panels, nu, Dq, Dm, Rq, Rm, ell, meth, free, opts: FarFieldOptions):
             el = ell[sel][:, None]
             # Q(cos θ_m): σ7 interpolated as in the Simpson rule, e^{iℓx} exact
             ph = np.exp(1j * el[:, :, None] * xq)  # (n_s, 1, M−1)
-            rq = np.einsum("mx,ncx->ncm", P, Rq[sel])[:, meth]
-            rm = np.einsum("mx,ncx->ncm", P, Rm[sel])[:, meth]
-            qt = np.einsum("mx,ncx->ncm", P, Dq[sel])[:, meth] * ph + np.where(fm, rq, 0.0)  # (n_s, 4, M−1)
-            mt = np.einsum("mx,ncx->ncm", P, Dm[sel])[:, meth] * ph + np.where(fm, rm, 0.0)
+            rq = at_theta(Rq[sel])[:, meth]
+            rm = at_theta(Rm[sel])[:, meth]
+            qt = at_theta(Dq[sel])[:, meth] * ph + np.where(fm, rq, 0.0)  # (n_s, 4, M−1)
+            mt = at_theta(Dm[sel])[:, meth] * ph + np.where(fm, rm, 0.0)
             for j in range(2):
                 on = terms[sel, j] > 0
                 if not np.any(on):

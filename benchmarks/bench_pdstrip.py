@@ -1,0 +1,95 @@
+"""SeaSheet against PDStrip on PDStrip's own Wigley work, fresh processes, alternating (issue 14).
+
+    gfortran -O3 -march=native -o pdstrip ../shared/peers/pdstrip/pdstrip.f90     # its own command, once
+    python3 benchmarks/bench_pdstrip.py --pdstrip ./pdstrip --input ../shared/peers/pdstrip/wigley [--repeat 5]
+        [--python OTHER_TREE/.venv/bin/python --label-other before]
+
+PDStrip runs in a scratch copy of the input folder (it reads pdstrip.inp and geomet.out and writes its
+listings there). SeaSheet runs the same work (../shared/peers/pdstrip/SOURCE.md, "the same work in
+SeaSheet") as one ``python -c`` process: import, the classic Wigley, ``solve_strip`` over 2 speeds × 13
+headings × 12 wavelengths and ``added_resistance("exact", "free")`` (the four far-field combinations are
+computed together). The runs alternate (PDStrip, SeaSheet[, the other tree]) ``--repeat`` times; printed:
+the wall time of each whole process (median, min), the child's own time from its first import to its last
+steady force, and the load average before each run. ``--python`` adds a second interpreter (another
+checkout's venv) to the rotation, so a before/after pair shares the machine's state.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+WORK = """
+import time; t0 = time.perf_counter()
+import numpy as np
+from seasheet import engine
+hull = engine.wigley_hull(100.0, 10.0, 6.25, c2=0.0, alpha=0.0, n_sections=22, KG=4.0, kxx=3.5, kyy=25.0, kzz=25.0)
+cond = engine.Conditions(froude=[0.0, 5.0 / np.sqrt(9.81 * 100.0)], headings_deg=np.arange(0.0, 181.0, 15.0),
+                         wavelength_ratios=[0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.2, 1.5, 2.0, 3.0])
+r = engine.solve_strip(hull, cond)
+R = r.added_resistance("exact", "free")
+print("INNER", time.perf_counter() - t0, float(np.nansum(R)))
+"""
+
+
+def _run(cmd, cwd=None):
+    load = os.getloadavg()[0]
+    t = time.perf_counter()
+    p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
+    wall = time.perf_counter() - t
+    if p.returncode != 0:
+        raise SystemExit(f"{cmd[0]} failed ({p.returncode}): {p.stderr[-2000:]}")
+    inner = None
+    for line in p.stdout.splitlines():
+        if line.startswith("INNER "):
+            inner = float(line.split()[1])
+    return wall, inner, load
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--pdstrip", required=True, help="the PDStrip executable (built -O3 -march=native)")
+    ap.add_argument("--input", required=True, help="PDStrip's Wigley input folder (pdstrip.inp, geomet.out)")
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--python", default=None, help="a second interpreter (another checkout) to alternate with")
+    ap.add_argument("--label-other", default="other")
+    args = ap.parse_args(argv)
+    exe = os.path.abspath(args.pdstrip)
+    scratch = tempfile.mkdtemp(prefix="pdstrip-")
+    try:
+        for name in os.listdir(args.input):
+            shutil.copy(os.path.join(args.input, name), scratch)
+            os.chmod(os.path.join(scratch, name), 0o644)
+        sides = [("PDStrip", [exe, "pdstrip.inp"], scratch), ("SeaSheet", [sys.executable, "-c", WORK], None)]
+        if args.python:
+            sides.append((f"SeaSheet {args.label_other}", [args.python, "-c", WORK], None))
+        res = {name: [] for name, _, _ in sides}
+        for _ in range(args.repeat):
+            for name, cmd, cwd in sides:
+                res[name].append(_run(cmd, cwd))
+        print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {args.repeat} alternating runs each; "
+              f"PDStrip {exe}")
+        print("| program | wall median | wall min | first import → last steady force (median, min) | load average |")
+        print("|---|---|---|---|---|")
+        for name, runs in res.items():
+            w = [r[0] for r in runs]
+            inner = [r[1] for r in runs if r[1] is not None]
+            ld = [r[2] for r in runs]
+            inn = f"{statistics.median(inner):.3f} s, {min(inner):.3f} s" if inner else "-"
+            print(f"| {name} | {statistics.median(w):.3f} s | {min(w):.3f} s | {inn} | {min(ld):.2f}-{max(ld):.2f} |")
+        pd = statistics.median(r[0] for r in res["PDStrip"])
+        for name, runs in res.items():
+            if name != "PDStrip":
+                print(f"ratio PDStrip / {name} (wall medians): {pd / statistics.median(r[0] for r in runs):.2f}")
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()

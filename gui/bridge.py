@@ -12,6 +12,7 @@ import math
 import warnings
 
 import numpy as np
+import scipy.linalg  # noqa: F401  loaded with the window: a first strip run's compiled solver imports it (numba)
 
 from seasheet import engine
 from seasheet.engine import comparison, inputs, pipeline, variables

@@ -10,7 +10,8 @@ SeaSheet") as one ``python -c`` process: import, the classic Wigley, ``solve_str
 headings × 12 wavelengths and ``added_resistance("exact", "free")`` (the four far-field combinations are
 computed together). The runs alternate (PDStrip, SeaSheet[, the other tree]) ``--repeat`` times; printed:
 the wall time of each whole process (median, min), the child's own time from its first import to its last
-steady force, and the load average before each run. ``--python`` adds a second interpreter (another
+steady force, the process's CPU time (user + sys, all threads: steadier than wall time on a shared machine),
+and the load average before each run. ``--python`` adds a second interpreter (another
 checkout's venv) to the rotation, so a before/after pair shares the machine's state.
 """
 
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import shutil
 import statistics
 import subprocess
@@ -40,16 +42,19 @@ print("INNER", time.perf_counter() - t0, float(np.nansum(R)))
 
 def _run(cmd, cwd=None):
     load = os.getloadavg()[0]
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t = time.perf_counter()
     p = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True)
     wall = time.perf_counter() - t
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
     if p.returncode != 0:
         raise SystemExit(f"{cmd[0]} failed ({p.returncode}): {p.stderr[-2000:]}")
     inner = None
     for line in p.stdout.splitlines():
         if line.startswith("INNER "):
             inner = float(line.split()[1])
-    return wall, inner, load
+    return wall, inner, load, cpu
 
 
 def main(argv=None):
@@ -75,18 +80,23 @@ def main(argv=None):
                 res[name].append(_run(cmd, cwd))
         print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {args.repeat} alternating runs each; "
               f"PDStrip {exe}")
-        print("| program | wall median | wall min | first import → last steady force (median, min) | load average |")
-        print("|---|---|---|---|---|")
+        print("| program | wall median | wall min | first import → last steady force (median, min) | CPU (user+sys) "
+              "median | load average |")
+        print("|---|---|---|---|---|---|")
         for name, runs in res.items():
             w = [r[0] for r in runs]
             inner = [r[1] for r in runs if r[1] is not None]
             ld = [r[2] for r in runs]
             inn = f"{statistics.median(inner):.3f} s, {min(inner):.3f} s" if inner else "-"
-            print(f"| {name} | {statistics.median(w):.3f} s | {min(w):.3f} s | {inn} | {min(ld):.2f}-{max(ld):.2f} |")
+            cpu = statistics.median(r[3] for r in runs)
+            print(f"| {name} | {statistics.median(w):.3f} s | {min(w):.3f} s | {inn} | {cpu:.3f} s | "
+                  f"{min(ld):.2f}-{max(ld):.2f} |")
         pd = statistics.median(r[0] for r in res["PDStrip"])
         for name, runs in res.items():
             if name != "PDStrip":
-                print(f"ratio PDStrip / {name} (wall medians): {pd / statistics.median(r[0] for r in runs):.2f}")
+                pc = statistics.median(r[3] for r in res["PDStrip"]) / statistics.median(r[3] for r in runs)
+                print(f"ratio PDStrip / {name}: wall medians {pd / statistics.median(r[0] for r in runs):.2f}, "
+                      f"wall minima {min(r[0] for r in res['PDStrip']) / min(r[0] for r in runs):.2f}, CPU medians {pc:.2f}")
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 

@@ -1,6 +1,7 @@
 """Where the time goes on PDStrip's own Wigley work, from process start to the last steady force (issue 14).
 
-    python3 benchmarks/profile_pdstrip_work.py [--runs 5] [--wavelengths 12] [--grid N]
+    python3 benchmarks/profile_pdstrip_work.py [--runs 5] [--wavelengths 12] [--grid N] [--json FILE]
+    python3 benchmarks/profile_pdstrip_work.py --merge FILE.json ...    (pool saved runs into one table)
 
 The work (../shared/peers/pdstrip/SOURCE.md, "the same work in SeaSheet"): the classic Wigley
 ``wigley_hull(100, 10, 6.25, c2=0, alpha=0, n_sections=22, KG=4, kxx=3.5, kyy=25, kzz=25)``, Fn 0 and
@@ -23,6 +24,7 @@ from __future__ import annotations
 import argparse
 import builtins
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -40,7 +42,7 @@ ROWS = [
     ("solve", "2D solves (numpy.linalg.solve)"),
     ("kochin", "2D Kochin functions and diffraction right-hand sides"),
     ("forces", "sectional forces (Q, Froude-Krylov, EXACT/NSM/STF)"),
-    ("grid", "frequency-grid interpolation (grid mode only)"),
+    ("grid", "grid mode: solution operators at the grid K and their interpolation (assembly above)"),
     ("synthesis", "synthesis and labelling (3D coefficients, motions, result)"),
     ("ff_nodes", "far field: k-nodes and Fourier tails"),
     ("ff_kochin", "far field: 3D Kochin functions"),
@@ -67,7 +69,8 @@ PATCHES = [
     ("forces", "seasheet.engine.strip.exciting", "scattering_nsm", None),
     ("forces", "seasheet.engine.strip.exciting", "scattering_stf", None),
     ("forces", "seasheet.engine.strip.sections", "section_forces", None),
-    ("grid", "seasheet.engine.strip.freqgrid", "interpolate", None),
+    ("grid", "seasheet.engine.bem2d.solver", "_grid_operators", None),
+    ("grid", "seasheet.engine.bem2d.grid", "interpolate", None),
     ("synthesis", "seasheet.engine.pipeline", "synthesise", None),
     ("synthesis", "seasheet.engine.pipeline", "assemble", None),
     ("ff_rest", "seasheet.engine.farfield.steady", "_compute", None),
@@ -206,7 +209,11 @@ def main(argv=None):
     ap.add_argument("--grid", type=int, default=0)
     ap.add_argument("--child", action="store_true")
     ap.add_argument("--json", help="also write the raw runs to this file")
+    ap.add_argument("--merge", nargs="+", metavar="JSON", help="print the table of saved --json files and exit")
     args = ap.parse_args(argv)
+    if args.merge:
+        merge(args.merge)
+        return
     if args.child:
         _child(args)
         return
@@ -226,10 +233,15 @@ def main(argv=None):
         runs.append(d)
     if args.json:
         with open(args.json, "w") as f:
-            json.dump(runs, f)
+            json.dump({"runs": runs, "loads": loads}, f)
     print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  {args.runs} fresh processes, "
           f"{args.wavelengths} wavelengths, grid {args.grid or 'off (direct)'}; load average "
           f"{min(loads):.2f}-{max(loads):.2f}; check sum {runs[0]['fresh_check']:.6e}")
+    table(runs)
+
+
+def table(runs):
+    """Print the stage table (medians and minima over the runs)."""
     print("| stage | fresh median | fresh min | warm median | warm min |")
     print("|---|---|---|---|---|")
 
@@ -243,6 +255,20 @@ def main(argv=None):
     print(f"| **work total (first import to last steady force)** | {cell('fresh', 'total')} | {cell('warm', 'total')} |")
     w = [r["wall"] for r in runs]
     print(f"| **whole process (wall, as `python -c`)** | {statistics.median(w):.3f} | {min(w):.3f} | - | - |")
+
+
+def merge(paths):
+    """The table of several saved ``--json`` files together (runs pooled), with their load averages."""
+    runs, loads = [], []
+    for path in paths:
+        with open(path) as f:
+            d = json.load(f)
+        runs += d["runs"] if isinstance(d, dict) else d
+        loads += d["loads"] if isinstance(d, dict) else [math.nan]
+    loads = [v for v in loads if v == v] or [math.nan]
+    print(f"# {len(runs)} fresh processes from {len(paths)} files; load average {min(loads):.2f}-{max(loads):.2f} "
+          f"(median {statistics.median(loads):.2f}); check sum {runs[0]['fresh_check']:.6e}")
+    table(runs)
 
 
 if __name__ == "__main__":

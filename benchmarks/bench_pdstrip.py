@@ -5,7 +5,7 @@
         [--python OTHER_TREE/.venv/bin/python --label-other before]
 
 PDStrip runs in a scratch copy of the input folder (it reads pdstrip.inp and geomet.out and writes its
-listings there). SeaSheet runs the same work (../shared/peers/pdstrip/SOURCE.md, "the same work in
+listings there). SeaSheet runs the same work (issue 14, from the notes that came with PDStrip's source: "the same work in
 SeaSheet") as one ``python -c`` process: import, the classic Wigley, ``solve_strip`` over 2 speeds × 13
 headings × 12 wavelengths and ``added_resistance("exact", "free")`` (the four far-field combinations are
 computed together). The runs alternate (PDStrip, SeaSheet[, the other tree]) ``--repeat`` times; printed:

@@ -3,7 +3,7 @@
     python3 benchmarks/profile_pdstrip_work.py [--runs 5] [--wavelengths 12] [--grid N] [--json FILE]
     python3 benchmarks/profile_pdstrip_work.py --merge FILE.json ...    (pool saved runs into one table)
 
-The work (../shared/peers/pdstrip/SOURCE.md, "the same work in SeaSheet"): the classic Wigley
+The work (issue 14, PDStrip's own Wigley input in SeaSheet's terms): the classic Wigley
 ``wigley_hull(100, 10, 6.25, c2=0, alpha=0, n_sections=22, KG=4, kxx=3.5, kyy=25, kzz=25)``, Fn 0 and
 5/√(9.81·100), headings 0-180° by 15°, 12 wavelengths λ/L 0.3-3 (312 conditions); ``solve_strip`` and then
 ``added_resistance("exact", "free")`` (all four far-field combinations are computed together).

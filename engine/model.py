@@ -312,6 +312,12 @@ class StripOptions:
     wave_amplitude_m : float, default 0.0
         Regular-wave amplitude, m: > 0 iterates each condition's roll amplitude to consistency with its
         RAO in waves of this amplitude; 0 linearises at ``roll_amplitude_deg``.
+    frequency_grid : int, default 0
+        0: the 2D sections are solved at every encounter frequency of the run (direct). N (8 to 2000):
+        they are solved at N encounter wavenumbers evenly spaced in log K over the run's range and
+        interpolated (cubic in log K) to every condition, as PDStrip does: faster for dense grids, with
+        the small error measured in docs/strip.md ("Frequency grid"). A run with at most N distinct
+        encounter frequencies is solved directly.
 
     Raises
     ------
@@ -330,6 +336,8 @@ class StripOptions:
     roll_damping: str = _f("-", "Viscous roll damping: 'none', 'ikeda', 'simplified' or a fraction of critical", "none")
     roll_amplitude_deg: float = _f("deg", "Roll amplitude the viscous roll damping is linearised at", 10.0)
     wave_amplitude_m: float = _f("m", "Wave amplitude for the roll-damping iteration (0: at roll_amplitude_deg)", 0.0)
+    frequency_grid: int = _f("-", "0: solve the sections at every encounter frequency (direct); N: at N frequencies, "
+                             "interpolated in between (docs/strip.md, Frequency grid)", 0)
 
     def __post_init__(self):
         p = Problems()
@@ -349,6 +357,9 @@ class StripOptions:
         from .roll.options import check_options
 
         check_options(self, p)  # roll_damping, roll_amplitude_deg, wave_amplitude_m (engine/roll/options.py)
+        n = self.frequency_grid
+        if not (isinstance(n, (int, np.integer)) and not isinstance(n, bool) and (n == 0 or 8 <= n <= 2000)):
+            p.add("frequency_grid", n, "0 (direct, the default) or a whole number of grid frequencies from 8 to 2000")
         p.raise_if_any()
 
 

@@ -286,6 +286,10 @@ def export_report(kind: str, path, *, hull=None, conditions=None, strip=None, fo
     The writers take ``(path, hull=, conditions=, formula=, strip=, …)`` (engine.report.build_content's
     keywords); formula and strip results must be for the same ``conditions``.
     """
+    if _REPORT_EXTRAS and kind == "xlsx":  # the 3D and gallery sheets (report_extras, below)
+        content = report_module().build_content(hull=hull, conditions=conditions, formula=formula, strip=strip, **extra)
+        content.extras.update(_REPORT_EXTRAS)
+        return engine.write_excel(str(path), content)
     return _report_fn(kind)(str(path), hull=hull, conditions=conditions, formula=formula, strip=strip, **extra)
 
 
@@ -361,3 +365,88 @@ def roll_user_default() -> str:
     from seasheet.engine.roll.options import USER_DEFAULT
 
     return USER_DEFAULT
+
+
+# --- the 3D column and the validation gallery (issue 17; gui/panel3d_run.py, gui/validation_tab.py) -------
+
+PANEL3D_INSTALL = "pip install 'seasheet[3d]'"
+"""The command that installs the optional 3D column (Capytaine), as the GUI shows it."""
+
+
+def panel3d_available() -> bool:
+    """True when Capytaine is installed (engine.panel3d.available: checked without importing it)."""
+    from seasheet.engine import panel3d
+
+    return panel3d.available()
+
+
+def panel3d_zero_speed_note() -> str:
+    """The engine's note that the 3D column is zero-speed only (engine/panel3d/run.py)."""
+    from seasheet.engine.panel3d.run import ZERO_SPEED_NOTE
+
+    return ZERO_SPEED_NOTE
+
+
+def iter_3d(hull, conditions, **kw):
+    """engine.iter_3d: the 3D run's generator (its solves in a child process; Progress per frequency)."""
+    return engine.iter_3d(hull, conditions, **kw)
+
+
+def mesh_spec(**kw):
+    """engine.MeshSpec (the 3D mesh's panel counts)."""
+    return engine.MeshSpec(**kw)
+
+
+def three_way_quantities():
+    """(symbol, what, unit, 3D/strip accessor, formula accessor or None) of the three-way table
+    (engine/report/panel3d.py)."""
+    from seasheet.engine.report import panel3d
+
+    return panel3d.QUANTITIES
+
+
+def three_way(panel, strip=None, formula=None):
+    """engine.report.panel3d.three_way: the formula / strip / 3D table at Fn = 0 for the report."""
+    from seasheet.engine.report import panel3d
+
+    return panel3d.three_way(panel, strip=strip, formula=formula)
+
+
+def validation_hulls() -> dict:
+    """{example name: tank-table label} of the hulls with tank data (engine.validation.HULLS)."""
+    from seasheet.engine import validation
+
+    return dict(validation.HULLS)
+
+
+def validation_gallery(name: str, **kw):
+    """engine.validation.gallery: tank points and formula / strip curves of a validation hull."""
+    from seasheet.engine import validation
+
+    return validation.gallery(name, **kw)
+
+
+def pitch_per_2pi_zeta_over_L(rao_pitch, L):
+    """engine.validation.pitch_per_2pi_zeta_over_L: the tank table's pitch form θ/(2πζ/L)."""
+    from seasheet.engine import validation
+
+    return validation.pitch_per_2pi_zeta_over_L(rao_pitch, L)
+
+
+_REPORT_EXTRAS: dict = {}
+
+
+class report_extras:
+    """``with bridge.report_extras({"panel3d": table, "gallery": g}):`` the Excel reports written inside
+    carry these tables (ReportContent.extras: the '3D panel' and 'Validation' sheets)."""
+
+    def __init__(self, extras: dict):
+        self._extras = {k: v for k, v in extras.items() if v is not None}
+
+    def __enter__(self):
+        _REPORT_EXTRAS.update(self._extras)
+        return self
+
+    def __exit__(self, *exc):
+        _REPORT_EXTRAS.clear()
+        return False

@@ -349,3 +349,41 @@ def deviation(formula: np.ndarray, strip: np.ndarray) -> np.ndarray:
     """(formula − strip)/|strip|, NaN where strip is 0 or missing."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return np.where(np.abs(strip) > 0, (formula - strip) / np.abs(strip), np.nan)
+
+
+# ---------------------------------------------------------------- the 3D column (issue 17, docs/3d.md)
+
+P3D = "3d"
+P3D_LABEL = "3D (Fn 0)"
+P3D_STYLE, P3D_COLOR = "dashdotdot", 5  # its own colour and line style beside strip and formula
+_P3D_VARIABLES = ("added_mass", "damping", "froude_krylov", "scattering", "exciting", "rao", "added_resistance")
+
+
+def _p3d_series(spec: PlotSpec) -> Series | None:
+    """The 3D curve of a plot: the first strip curve whose variable and selection the 3D result carries
+    (engine.PanelResult: exact exciting forces only, the free body only), or None."""
+    for s in spec.series:
+        sel = dict(s.sel)
+        if (s.side == STRIP and s.variable in _P3D_VARIABLES and sel.get("exciting_method", "exact") == "exact"
+                and sel.get("motion", "free") == "free"):
+            return Series(P3D_LABEL, P3D, s.variable, s.sel, P3D_STYLE, P3D_COLOR)
+    return None
+
+
+def _add_p3d(tabs: dict) -> dict:
+    out = {}
+    for name, specs in tabs.items():
+        new = []
+        for sp in specs:
+            s3 = _p3d_series(sp)
+            new.append(sp if s3 is None else PlotSpec(sp.key, sp.title, sp.quantity, sp.series + (s3,), sp.complex_))
+        out[name] = tuple(new)
+    return out
+
+
+TABS = _add_p3d(TABS)
+
+
+def p3d_series(series: Series, panel, j: int):
+    """The 3D curve at heading ``j`` (Fn 0, the result's only speed) from the 3D result's labelled arrays."""
+    return np.asarray(series.values(dataset_of(panel))[0, j]).reshape(-1)

@@ -23,6 +23,7 @@ from . import bridge
 from .import_job import ImportJob
 from .input_panel import InputPanel
 from .interop_actions import InteropActions
+from .panel3d_run import Panel3DRun
 from .project_actions import ProjectActions, default_ask_path, default_confirm
 from .results_area import ResultsArea
 from .sections_job import SectionsJob
@@ -30,7 +31,8 @@ from .strip_run import StripRun
 from .widgets import ConventionsDialog
 
 
-class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, ProjectActions, InteropActions, QMainWindow):
+class MainWindow(InputPanel, ResultsArea, Panel3DRun, StripRun, SectionsJob, ImportJob, ProjectActions, InteropActions,
+                 QMainWindow):
     """The window. ``settings``: a QSettings (tests pass one in a temporary folder)."""
 
     formulas_updated = Signal(float)  # milliseconds from the edit to the redrawn curves
@@ -62,6 +64,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, Proj
         self._cmp_cache = None
         self.extrapolation = "seed"
         self._init_run()
+        self._init_panel3d()  # the 3D column (gui/panel3d_run.py, issue 17)
         self._formula_timer = QTimer(self)
         self._formula_timer.setSingleShot(True)
         self._formula_timer.setInterval(0)
@@ -98,6 +101,7 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, Proj
         self._build_view_toolbar()
         self._build_menus()
         self._build_status()
+        self._build_panel3d_ui()
 
     def _build_actions(self):
         """The actions (with shortcuts) and the main toolbar."""
@@ -180,7 +184,8 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, Proj
         a = self._run.shutdown(timeout_ms)
         b = self._sec_run.shutdown(timeout_ms)
         c = self._imp_run.shutdown(timeout_ms)
-        return a and b and c
+        d = self.shutdown_panel3d(timeout_ms)
+        return a and b and c and d
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

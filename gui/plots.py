@@ -17,7 +17,8 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QGridLayout, QLabel, QVBoxLayout, QWidget
 
 COLORS = ("#1f5fbf", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b")
-STYLES = {"solid": Qt.SolidLine, "dash": Qt.DashLine, "dot": Qt.DotLine, "dashdot": Qt.DashDotLine}
+STYLES = {"solid": Qt.SolidLine, "dash": Qt.DashLine, "dot": Qt.DotLine, "dashdot": Qt.DashDotLine,
+          "dashdotdot": Qt.DashDotDotLine}
 
 pg.setConfigOptions(antialias=True, background="w", foreground="k")
 
@@ -121,7 +122,8 @@ class PlotTab(_LazyPlots, QWidget):
                         brush=pg.mkBrush(255, 255, 255, 140), pen=pg.mkPen("#ccc"))
             p.setTitle(spec.title, size="9pt")
             for s in spec.series:
-                pen = pg.mkPen(COLORS[s.color % len(COLORS)], width=2 if s.side == "strip" else 1.6, style=STYLES[s.style])
+                wide = s.side in ("strip", "3d")
+                pen = pg.mkPen(COLORS[s.color % len(COLORS)], width=2 if wide else 1.6, style=STYLES[s.style])
                 self._curves[(spec.key, s.label)] = p.plot([], [], pen=pen, name=s.label)
             line = pg.InfiniteLine(angle=90, movable=False, pen=pg.mkPen("#888", width=1, style=Qt.DashLine))
             line.setVisible(False)

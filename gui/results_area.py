@@ -40,6 +40,10 @@ class ResultsArea:
 
         self.roll_panel = RollPanel(self)
         self.plot_tabs.addTab(self.roll_panel, "Roll damping")
+        from .validation_tab import ValidationTab  # issue 17: the validation gallery (docs/3d.md)
+
+        self.validation_tab = ValidationTab(self)
+        self.plot_tabs.addTab(self.validation_tab, "Validation")
         self._opt_defaults["roll_damping"] = ("str", bridge.roll_user_default())  # user-facing default: Ikeda
         self.plot_tabs.currentChanged.connect(self._on_tab_changed)
         right = QSplitter(Qt.Vertical)
@@ -59,6 +63,8 @@ class ResultsArea:
         t.setMinimumHeight(t.horizontalHeader().sizeHint().height() + 2 * t.frameWidth()
                            + sum(t.verticalHeader().sectionSize(r) for r in range(t.rowCount())))
         cl.addWidget(self.compare)
+        for wdg in self._build_panel3d_table():  # formula vs 3D, strip vs 3D (gui/panel3d_run.py)
+            cl.addWidget(wdg)
         right.addWidget(cmp_box)
         right.setCollapsible(1, False)
         right.setSizes([720, 130])
@@ -257,7 +263,7 @@ class ResultsArea:
                 unit_si, unit_nd = curves.UNITS[spec.quantity]
                 part = {"abs": "|·|", "phase": "phase °", "real": "Re", "imag": "Im"}[cmode] if spec.complex_ else ""
                 ylabels[spec.key] = (f"{part} {unit_nd if nondim else unit_si}".strip(), "")
-                has_f = has_s = False
+                has_f = has_s = has_3d = False
                 zero_s = True  # every strip curve drawn is exactly 0 (sway, roll, yaw in head seas: by symmetry)
                 for s in spec.series:
                     x = y = None
@@ -279,6 +285,9 @@ class ResultsArea:
                             zero_s = zero_s and bool(np.all(y[np.isfinite(y)] == 0))
                         else:
                             y = None
+                    elif s.side == curves.P3D:  # the 3D column at Fn 0 (gui/panel3d_run.py)
+                        x, y = self.panel3d_curve(s, spec, axis, nondim, cmode)
+                        has_3d = has_3d or (y is not None and bool(np.isfinite(y).any()))
                     tab.set_series(spec.key, s.label, x, y)
                 notes, tips = [], []  # short notes for the title, their explanations for the tooltip
                 if any(s.side == curves.FORM for s in spec.series) and not has_f:
@@ -295,6 +304,9 @@ class ResultsArea:
                 if spec.key == "roll" and has_s and not zero_s and bridge.roll_undamped(self.strip):
                     notes.insert(0, bridge.ROLL_UNDAMPED_SHORT)
                     tips.insert(0, bridge.ROLL_UNDAMPED_TIP)
+                if (n3 := self.panel3d_note(spec, has_3d)) is not None:
+                    notes.append(n3)
+                    tips.append(n3 + ": " + bridge.panel3d_zero_speed_note())
                 tab.set_note(spec.key, "; ".join(notes), "\n".join(tips))
                 tab.set_zero(spec.key, has_s and zero_s and not has_f)
             tab.set_axes(xlab, xunit, ylabels)
@@ -367,6 +379,7 @@ class ResultsArea:
         else:
             self.compare_label.setText(f"Formula vs strip at Fn {fn:g}, β {beta:g}°: formula values only; "
                                        "run strip (▶ Run strip, F5) for the deviations")
+        self.update_panel3d_table()
 
     def export_plots(self, folder, ext: str = ".png") -> list[Path]:
         tab = self.plot_tabs.currentWidget()

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import comparison as _bands
-from . import panel3d, roll_sheet
+from . import gallery_sheet, panel3d, roll_sheet
 from .atomic import atomic_write_bytes, check_target
 from .content import CONVENTIONS, METHOD_LABEL, Comparison, ReportContent, Series, build_content
 
@@ -116,6 +116,7 @@ def workbook(c: ReportContent):
     _notes(sheets["Notes"], c)
     roll_sheet.write(sheets["Roll damping"], c)  # engine/report/roll_sheet.py (issue 15)
     panel3d.write_sheet(wb, c)  # the 3D column's sheet when a 3D result is attached (engine/report/panel3d.py)
+    gallery_sheet.write_sheet(wb, c)  # the validation gallery when one is attached (engine/report/gallery_sheet.py)
     for sheet in wb.worksheets:
         _page(sheet, c)
     _no_formulas(wb)

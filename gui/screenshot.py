@@ -29,6 +29,10 @@ def main(argv=None) -> int:
     ap.add_argument("--speed", type=float, help="the Froude number to show")
     ap.add_argument("--heading", type=float, help="the heading to show, degrees")
     ap.add_argument("--no-run", action="store_true", help="no strip run")
+    ap.add_argument("--example", help="open this example hull first (e.g. wigley-I)")
+    ap.add_argument("--run-3d", action="store_true", help="also run the 3D panel method (Fn 0) and wait for it")
+    ap.add_argument("--mesh-3d", type=int, nargs=3, metavar=("N_LENGTH", "N_GIRTH", "N_LID"),
+                    help="the 3D mesh (default: the engine's)")
     args = ap.parse_args(argv)
 
     from PySide6.QtCore import QEventLoop, QSettings, QTimer
@@ -43,6 +47,8 @@ def main(argv=None) -> int:
     w.resize(W, H)
     w.show()
     app.processEvents()
+    if args.example:
+        w.load_example(args.example)
     if args.offsets:
         w.import_offsets(args.offsets)
     tables = {"particulars": w.m_part, "mass": w.m_mass, "conditions": w.m_cond, "options": w.m_opt}
@@ -57,6 +63,16 @@ def main(argv=None) -> int:
     QTimer.singleShot(600000, loop.quit)
     if not args.no_run and w.run_strip():
         loop.exec()
+    if args.run_3d:
+        if args.mesh_3d:
+            from . import bridge
+
+            n_length, n_girth, n_lid = args.mesh_3d
+            w.panel3d_spec = bridge.mesh_spec(n_length=n_length, n_girth=n_girth, n_lid=n_lid)
+        loop3 = QEventLoop()
+        w.panel3d_controller().stopped.connect(loop3.quit)
+        if w.run_3d():
+            loop3.exec()
     names = [w.plot_tabs.tabText(i) for i in range(w.plot_tabs.count())]
     if args.tab in names:
         w.plot_tabs.setCurrentIndex(names.index(args.tab))
@@ -65,6 +81,12 @@ def main(argv=None) -> int:
     for combo, v in ((w.speed, args.speed), (w.heading, args.heading)):
         if v is not None:
             combo.setCurrentIndex(next(i for i in range(combo.count()) if abs(combo.itemData(i) - v) < 1e-9))
+    if names[w.plot_tabs.currentIndex()] == "Validation" and w.validation_tab.hull_name():
+        loop4 = QEventLoop()  # the gallery is computed in its own worker when the tab is shown
+        w.validation_tab._run.stopped.connect(loop4.quit)
+        QTimer.singleShot(600000, loop4.quit)
+        if w.validation_tab._run.running():
+            loop4.exec()
     QTimer.singleShot(300, app.quit)
     app.exec()
     ok = w.grab().save(args.out)

@@ -50,8 +50,9 @@ class ValidationTab(QWidget):
             p.showGrid(x=True, y=True, alpha=0.25)
             p.setTitle(title, size="9pt")
             p.setLabel("bottom", "λ/L")
-            p.addLegend(offset=(-5, 5), labelTextSize="8pt", verSpacing=-6, brush=pg.mkBrush(255, 255, 255, 160),
-                        pen=pg.mkPen("#ccc"))
+            # top left, two columns: the curves peak near λ/L 1-1.6 and the tank's long-wave points lie right
+            p.addLegend(offset=(5, 5), labelTextSize="8pt", verSpacing=-6, colCount=2,
+                        brush=pg.mkBrush(255, 255, 255, 160), pen=pg.mkPen("#ccc"))
             self.plots[key] = p
             grid.addWidget(w, 0, n)
         self.deviations = QLabel("")

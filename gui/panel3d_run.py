@@ -31,6 +31,7 @@ class Panel3DRun:
     def _init_panel3d(self):
         self.panel3d = None  # the PanelResult on screen
         self.panel3d_hull_name = None  # the example it was run on (the gallery draws it for that hull)
+        self.panel3d_base = None  # the window's hull it was run on: another hull open hides it (stale)
         self._p3d_run = RunController(self)
         self._p3d_t0 = 0.0
         self._p3d_formula = None  # (key, {symbol: formula values at the check points})
@@ -127,6 +128,7 @@ class Panel3DRun:
         fr = np.atleast_1d(np.asarray(record.conditions.froude, float))
         self._p3d_speed_note = ("" if np.all(fr == 0) else
                                 "3D is zero-speed only: run at Fn 0 (the other speeds have no 3D curve)")
+        self._p3d_base = self.hull
         self._p3d_hull_name = self.hull_source.get("name") if self.hull_source.get("kind") == "example" else None
         self._p3d_t0 = time.perf_counter()
         self._p3d_run.start([lambda: self._p3d_job(hull, cond, record.options, self.panel3d_spec,
@@ -156,6 +158,7 @@ class Panel3DRun:
     def _on_p3d_finished(self, results):
         self.panel3d = results[-1]
         self.panel3d_hull_name = self._p3d_hull_name
+        self.panel3d_base = self._p3d_base
         self._p3d_formula = None
         fails = self.panel3d.failures
         cached = bool(self.panel3d.info.get("cached"))
@@ -175,8 +178,8 @@ class Panel3DRun:
     # ---------------------------------------------------------------- the third curve
     def panel3d_heading(self) -> int | None:
         """Index of the chosen heading in the 3D result, or None."""
-        if self.panel3d is None:
-            return None
+        if self.panel3d is None or self.hull is not self.panel3d_base:
+            return None  # none, or run on another hull than the one open
         _fn, beta = self.selected()
         j = np.flatnonzero(np.isclose(np.asarray(self.panel3d.headings_deg, float), beta, atol=1e-9))
         return int(j[0]) if len(j) else None
@@ -196,7 +199,8 @@ class Panel3DRun:
 
     def panel3d_note(self, spec, has_3d: bool) -> str | None:
         """The plot's note about its 3D curve: why it is absent while a 3D result exists."""
-        if has_3d or self.panel3d is None or not any(s.side == curves.P3D for s in spec.series):
+        if (has_3d or self.panel3d is None or self.hull is not self.panel3d_base
+                or not any(s.side == curves.P3D for s in spec.series)):
             return None
         fn, _beta = self.selected()
         if fn != 0.0:

@@ -114,7 +114,8 @@ class ValidationTab(QWidget):
         """(λ/L, heave, pitch) of the window's 3D result of this hull in head seas, or None."""
         w = self.window
         r = getattr(w, "panel3d", None)
-        if r is None or getattr(w, "panel3d_hull_name", None) != self.gallery.hull:
+        if (r is None or getattr(w, "panel3d_hull_name", None) != self.gallery.hull
+                or getattr(w, "panel3d_base", None) is not getattr(w, "hull", None)):
             return None
         j = np.flatnonzero(np.isclose(np.asarray(r.headings_deg, float), 180.0))
         if not len(j):

@@ -101,8 +101,14 @@ def test_tiny_3d_run_draws_the_third_curve_and_fills_the_table(qtbot, make_windo
     assert w.tabs["Coefficients"].data("A33", curves.P3D_LABEL) is None
     assert "3D: zero speed only" in w.tabs["Coefficients"].plots["A33"].titleLabel.text
     assert list((tmp_path / "cache3d").rglob("*.npz"))  # the finished run is cached
+    w.load_example("s175")  # another hull: the 3D of the Wigley is no longer drawn on it
+    w.speed.setCurrentIndex(w.speed.findData(0.0))
+    w.redraw(all_tabs=True)
+    assert w.tabs["Coefficients"].data("A33", curves.P3D_LABEL) is None and not w.three_way.isVisibleTo(w)
+    w.load_example("modified-wigley")
     from openpyxl import load_workbook
 
+    w.hull = w.panel3d_base  # the hull it was run on, open again
     out = w.export("xlsx", tmp_path / "r.xlsx")
     wb = load_workbook(out)
     assert "3D panel" in wb.sheetnames

@@ -7,7 +7,7 @@ import re
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from seasheet import engine
@@ -212,6 +212,8 @@ def test_control_characters_and_formula_prefixes_in_the_workbook(tmp_path, title
 @SETTINGS
 @given(body=st.lists(st.lists(_cell, min_size=0, max_size=9), min_size=1, max_size=8),
        sep=st.sampled_from([",", ";", "\t"]))
+# found by Hypothesis: a bulb-like aft section with no waterplane made the reversal note's LCB divide 0 by 0
+@example(body=[[0.0, 0.0, 1.0, 0.0], [1.0, 0.0, 0.0, 0.0]], sep=",")
 def test_ragged_and_semicolon_csv(tmp_path, body, sep):
     zs = [0.0, 0.5, 1.0, 1.5]
     rows = [["x"] + zs] + body

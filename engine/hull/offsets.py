@@ -119,9 +119,11 @@ def _reversed_note(xs, secs, half_area, labels, T, x_positive, integrals) -> str
                    f"{secs[-1][1].max():.3g} m deep)")
     if not why:
         return None
-    lcb = float(integrals()["lcb"])  # the hydrostatics' LCB
-    side = "forward" if lcb >= 0 else "aft"
-    text = f"{REVERSED_NOTE_START}: {' and '.join(why)}; the LCB is {abs(lcb):.3g} m {side} of midship"
+    with np.errstate(invalid="ignore", divide="ignore"):  # a degenerate table (no waterplane) is refused later
+        lcb = float(integrals()["lcb"])  # the hydrostatics' LCB
+    text = f"{REVERSED_NOTE_START}: {' and '.join(why)}"
+    if np.isfinite(lcb):
+        text += f"; the LCB is {abs(lcb):.3g} m {'forward' if lcb >= 0 else 'aft'} of midship"
     if x_positive in ("forward", "aft"):
         other = "aft" if x_positive == "forward" else "forward"
         text += (f". The table was read with x positive {x_positive}; if its x is positive {other}, read it with "

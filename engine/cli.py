@@ -246,6 +246,7 @@ def _load(args):
         _must_exist(args.project, "--project")
         proj = load_project(args.project)
         hull, cond, opts = proj.hull, proj.conditions, proj.options
+        opts = _project_options(args.project, opts)
         if mass:
             hull = hull.with_mass(**mass)
         source = f"project {args.project}"
@@ -432,7 +433,8 @@ def _options(args, project_opts):
         changes["roll_damping"] = ratio if ratio > 0 else "none"
     elif rd is not None:
         changes["roll_damping"] = rd
-    elif opts.roll_damping == "none" and opts.roll_damping_ratio == 0:  # user-facing default (docs/roll.md)
+    elif project_opts is None and opts.roll_damping == "none" and opts.roll_damping_ratio == 0:
+        # user-facing default (docs/roll.md); a project's own choice is kept (an old one: _project_options)
         changes["roll_damping"] = USER_DEFAULT
     if args.roll_amplitude is not None:
         changes["roll_amplitude_deg"] = args.roll_amplitude
@@ -443,6 +445,20 @@ def _options(args, project_opts):
                             "roll_amplitude_deg": ("--roll-amplitude", "roll_amplitude"),
                             "wave_amplitude_m": ("--wave-amplitude", "wave_amplitude")}):
         return dataclasses.replace(opts, **changes) if changes else opts
+
+
+def _project_options(path, opts):
+    """A project's strip options as the GUI opens them (engine.inputs.project_options): a file saved
+    before roll damping was an option runs with the default, and stderr says so once."""
+    from pathlib import Path
+
+    from seasheet.engine.inputs import project_options
+    from seasheet.engine.limits import read_json
+
+    opts, note = project_options(read_json(Path(path), "file", "a SeaSheet project file"), opts)
+    if note:
+        print(f"note: {path}: {note}", file=sys.stderr)
+    return opts
 
 
 def _keels(args, hull):

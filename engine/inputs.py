@@ -9,6 +9,11 @@ when the fields it reads are valid themselves, so an invalid L is reported once,
 The mass set is one: :meth:`RunInputs.hull_for` gives the strip run's hull these mass properties, and
 :func:`follow_mass` derives OG, GM and GM_L from the one vertical value edited (KG, OG, GM or GM_L), so
 the formula side (which reads ``particulars``) and the strip side use the same numbers.
+
+The bilge keels are the user's input too (:attr:`RunInputs.bilge_keels`): a hull rebuilt from edited
+offsets or particulars has none of its own, and :meth:`RunInputs.hull_for` puts them back on it.
+:func:`project_options` is the one rule for a project saved before ``roll_damping`` existed (the GUI's
+File → Open and the CLI's ``--project`` both use it).
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ from dataclasses import MISSING, dataclass, fields, replace
 
 from . import constants
 from .errors import InputError, Problem, Problems
+from .hull.keels import BilgeKeels
 from .hull.validate import check_n_sections, finite_number
 from .model import Conditions, Particulars, StripOptions, _f
 
@@ -108,6 +114,8 @@ class RunInputs:
                          "the hull's NX)", 60)
     extrapolation: str = _f("-", "Formula corrections outside their fitted ranges: 'seed' (as printed) or "
                             "'hold' (held at the range ends)", "seed")
+    bilge_keels: object = _f("", "The pair of bilge keels the run's hull gets: an engine.BilgeKeels, None (no "
+                             "keels) or 'hull' (the hull's own, the default)", "hull")
 
     def __post_init__(self):
         p = Problems()
@@ -123,18 +131,22 @@ class RunInputs:
             p.add("conditions", self.conditions, "an engine.Conditions")
         if not isinstance(self.options, StripOptions):
             p.add("options", self.options, "an engine.StripOptions")
+        if not (self.bilge_keels is None or isinstance(self.bilge_keels, BilgeKeels)
+                or (isinstance(self.bilge_keels, str) and self.bilge_keels == "hull")):
+            p.add("bilge_keels", self.bilge_keels, "an engine.BilgeKeels, None (no keels) or 'hull' (the hull's own)")
         p.raise_if_any()
         object.__setattr__(self, "rho", float(self.rho))
         object.__setattr__(self, "n_sections", int(self.n_sections))
 
     @classmethod
     def build(cls, particulars: dict, conditions: dict, options: dict | None = None, *, rho=None,
-              n_sections=60, extrapolation="seed") -> RunInputs:
+              n_sections=60, extrapolation="seed", bilge_keels="hull") -> RunInputs:
         """The record from plain values, or one :class:`engine.InputError` naming every problem.
 
         ``particulars``: {name: number} of :class:`engine.Particulars` (L, B, d, Cb, Cw required; None or
         NaN means unset); ``conditions`` and ``options``: keywords of :class:`engine.Conditions` and
-        :class:`engine.StripOptions`; ``rho=None`` is the default of :mod:`engine.constants`.
+        :class:`engine.StripOptions`; ``rho=None`` is the default of :mod:`engine.constants`;
+        ``bilge_keels``: an engine.BilgeKeels, None or 'hull' (:attr:`bilge_keels`).
         """
         p = Problems()
         part = _particulars(dict(particulars), p)
@@ -144,7 +156,7 @@ class RunInputs:
         _check(part, rho, n_sections, extrapolation, p)
         p.raise_if_any()
         return cls(particulars=part, conditions=cond, options=opts, rho=rho, n_sections=n_sections,
-                   extrapolation=extrapolation)
+                   extrapolation=extrapolation, bilge_keels=bilge_keels)
 
     def mass(self) -> dict[str, float]:
         """The keywords of ``Hull.with_mass`` for this mass set: KG (else OG, else GM), LCG, k_xx, k_yy,
@@ -180,16 +192,43 @@ class RunInputs:
         return replace(self, particulars=replace(p, **mass))
 
     def hull_for(self, hull):
-        """The hull a run uses: ``hull`` with this mass set and ρ, and :attr:`n_sections` intervals
-        (spaced by ``options.section_spacing``) when its own count differs."""
+        """The hull a run uses: ``hull`` with this mass set and ρ, these :attr:`bilge_keels` (unless
+        'hull'), and :attr:`n_sections` intervals (spaced by ``options.section_spacing``) when its own
+        count differs. Raises engine.InputError for keels the hull cannot carry (beyond its ends)."""
         mass = self.mass()
         vert = self.vertical()
         if vert is not None and vert[0] == "GML":
             mass["KG"] = follow_mass("GML", vert[1], hull=hull)["KG"]
         out = hull.with_mass(**mass)
+        if not isinstance(self.bilge_keels, str) and getattr(out, "bilge_keels", None) != self.bilge_keels:
+            out = out.with_bilge_keels(self.bilge_keels)
         if self.n_sections != out.n_sections:
             out = out.with_sections(self.n_sections, self.options.section_spacing)
         return out
+
+
+LEGACY_ROLL_NOTE = ("this project was saved before roll damping was an option: it now runs with the default, "
+                    "Ikeda's viscous roll damping linearised at {amp:g}° (set roll_damping to 'none' for the "
+                    "wave damping alone, as before)")
+"""What the GUI and the CLI say, once, when :func:`project_options` gives an old project the default."""
+
+
+def project_options(doc: dict, options: StripOptions) -> tuple[StripOptions, str | None]:
+    """The strip options a user-facing run (GUI, CLI) takes from a project file, and a note or None.
+
+    ``doc`` is the file as parsed, ``options`` what engine.load_project read from it. A file whose
+    options have no ``roll_damping`` (saved before issue 15) and no linear ``roll_damping_ratio`` gets
+    the user-facing default, Ikeda at 10° (engine/roll/options.py, docs/roll.md), with
+    :data:`LEGACY_ROLL_NOTE`; a file that names its roll damping, 'none' included, keeps it.
+    """
+    from .roll.options import USER_DEFAULT, USER_DEFAULT_AMPLITUDE_DEG
+
+    saved = doc.get("options") if isinstance(doc, dict) else None
+    if isinstance(saved, dict) and "roll_damping" not in saved and options.roll_damping_ratio == 0:
+        amp = saved.get("roll_amplitude_deg", USER_DEFAULT_AMPLITUDE_DEG)
+        opts = replace(options, roll_damping=USER_DEFAULT, roll_amplitude_deg=amp)
+        return opts, LEGACY_ROLL_NOTE.format(amp=opts.roll_amplitude_deg)
+    return options, None
 
 
 def follow_mass(name: str, value: float, *, hull=None, d=None) -> dict[str, float]:

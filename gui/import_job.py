@@ -6,6 +6,7 @@ the event loop stood still for 150-700 ms (issue 12 item 8; benchmarks/gui.md). 
 all of that; the menu's import runs it in a :class:`gui.worker.RunController`, and the GUI thread only
 takes the result (:meth:`ImportJob._take_import`): the question about a reversed hull, the tables, the
 curves. ``MainWindow.import_offsets`` (scripts, tests) runs the same two steps in the calling thread.
+File → Import mesh (gui/interop_actions.py) runs in the same worker, so one import goes at a time.
 """
 
 from __future__ import annotations
@@ -81,7 +82,8 @@ class ImportJob:
         self._imp_run = RunController(self)
         self.import_signals = ImportSignals(self)
         self._imp_run.finished.connect(self._on_import_read)
-        self._imp_run.failed.connect(lambda m: self.say(f"import offsets: {m}"))
+        self._imp_label = "import offsets"  # what the status line calls the import going (offsets or mesh)
+        self._imp_run.failed.connect(lambda m: self.say(f"{self._imp_label}: {m}"))
         self._imp_run.stopped.connect(self._import_maybe_done)
         self._imp_taking = False       # a result is being taken (the reversal question waits on the user)
         self._pending_reread = None    # (path, x_positive, options) to read again when this import ends
@@ -101,6 +103,7 @@ class ImportJob:
             self.say("an import is already going")
             return False
         self.say(f"importing {Path(path).name} …")
+        self._imp_label = "import offsets"
         self._imp_run.start([lambda: _import_job(path, x_positive, kw)])
         return True
 
@@ -113,9 +116,12 @@ class ImportJob:
     def _on_import_read(self, results):
         self._imp_taking = True
         try:
-            self._take_import(results[0], reread=self._reread_later)
+            if isinstance(results[0], ImportedOffsets):
+                self._take_import(results[0], reread=self._reread_later)
+            else:  # a mesh or PDStrip geometry (gui/interop_actions.py)
+                self._take_mesh(results[0])
         except bridge.InputError as exc:  # the hull refuses the window's conditions
-            self.say(f"import offsets: {exc}")
+            self.say(f"{self._imp_label}: {exc}")
         finally:
             self._imp_taking = False
         self._import_maybe_done()

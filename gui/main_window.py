@@ -180,7 +180,8 @@ class MainWindow(InputPanel, ResultsArea, StripRun, SectionsJob, ImportJob, Proj
         a = self._run.shutdown(timeout_ms)
         b = self._sec_run.shutdown(timeout_ms)
         c = self._imp_run.shutdown(timeout_ms)
-        return a and b and c
+        e = self._exp_run.shutdown(timeout_ms) if getattr(self, "_exp_run", None) is not None else True  # exports
+        return a and b and c and e
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

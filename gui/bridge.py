@@ -77,6 +77,7 @@ Progress = engine.Progress
 constants = engine.constants
 RunInputs = engine.RunInputs
 VERTICAL = inputs.VERTICAL  # KG, OG, GM, GML: one of them edited, the others follow
+project_options = inputs.project_options  # a project's strip options as the CLI takes them (old ones: Ikeda)
 
 
 def run_inputs(particulars: dict, conditions: dict, options: dict, **kw):

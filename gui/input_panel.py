@@ -239,7 +239,8 @@ class InputPanel:
         nsec = opts.pop("n_sections", None)
         try:
             record = bridge.run_inputs(part, {k: vc.get(k) for k in CONDITION_FIELDS}, opts,
-                                       rho=vc.get("rho", math.nan), n_sections=nsec, extrapolation=self.extrapolation)
+                                       rho=vc.get("rho", math.nan), n_sections=nsec, extrapolation=self.extrapolation,
+                                       bilge_keels=getattr(self, "bilge_keels", "hull"))  # gui/roll_panel.py
         except bridge.InputError as exc:
             record = None
             for pr in exc.problems:

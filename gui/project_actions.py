@@ -73,6 +73,9 @@ class ProjectActions:
         self._loading = True
         try:
             self.hull, self.hull_source = hull, source
+            # the keels are the user's input (engine.RunInputs.bilge_keels): a new hull brings its own (a
+            # project's) or none; a hull rebuilt from the tables (gui/input_panel.py) keeps the ones typed
+            self.bilge_keels = getattr(hull, "bilge_keels", None)
             self.offsets_edited = offsets is not None or offsets_grid is not None
             if values is None and hull is not None:
                 values = bridge.particulars_of(hull)
@@ -127,6 +130,12 @@ class ProjectActions:
         if self.hull is None:
             raise files.ProjectError("no hull geometry to save (the hull module is not available)")
         hull = self.hull  # invalid cells: the hull as it is and default conditions; the typed text is kept in "gui"
+        keels = getattr(self, "bilge_keels", None)
+        if keels is not None and getattr(hull, "bilge_keels", None) != keels:
+            try:
+                hull = hull.with_bilge_keels(keels)
+            except bridge.InputError:
+                pass  # keels this hull cannot carry: the Roll damping tab says so, and they are not saved
         if record is not None:
             try:
                 hull = record.hull_for(self.hull)
@@ -188,16 +197,22 @@ class ProjectActions:
         gui = doc.get("gui") or {}
         src = gui.get("hull_source") or {"kind": "project", "path": str(Path(path).absolute())}
         cond = project.conditions
+        # a project saved before roll damping was an option runs with the default, as in the CLI
+        options, self.open_note = bridge.project_options(doc, project.options)
         self._set_hull(project.hull, src,
                        conditions={k: tuple(getattr(cond, k)) for k in CONDITION_FIELDS},
-                       options={k: getattr(project.options, k) for k in bridge.record_fields(type(project.options))},
+                       options={k: getattr(options, k) for k in bridge.record_fields(type(options))},
                        rho=project.hull.rho, offsets=gui.get("offsets"), offsets_grid=gui.get("offsets_grid"))
         t = gui.get("tables") or {}
         self._loading = True
         try:
             for m, key in ((self.m_part, "particulars"), (self.m_mass, "mass"), (self.m_cond, "conditions"),
                            (self.m_opt, "options")):
-                m.set_texts(t.get(key) or {})
+                texts = dict(t.get(key) or {})
+                if key == "options" and self.open_note:  # the old tables' roll damping is the default's now
+                    for k in ("roll_damping", "roll_amplitude_deg"):
+                        texts.pop(k, None)
+                m.set_texts(texts)
         finally:
             self._loading = False
         self._fill_selectors()
@@ -227,7 +242,8 @@ class ProjectActions:
     def _open_reporting(self, path):
         try:
             self.open_project(path)
-            self.say(f"opened {Path(path).name}")
+            note = getattr(self, "open_note", None)
+            self.say(f"opened {Path(path).name}" + (f"; {note}" if note else ""))
         except (files.ProjectError, OSError) as exc:
             self.say(f"open: {exc}")
 

@@ -1,7 +1,8 @@
 """The Roll damping tab (issue 15; docs/roll.md): bilge keels, and what the viscous roll damping does.
 
-Top: the hull's bilge keels (length of one keel, breadth, middle from midship), applied to the window's
-hull (``Hull.with_bilge_keels``), so runs and saved projects carry them. Below, for the speed and
+Top: the bilge keels (length of one keel, breadth, middle from midship). They are the user's input
+(``window.bilge_keels``, engine.RunInputs.bilge_keels), not the hull's: every hull the window runs or
+saves gets them (``RunInputs.hull_for``), a hull rebuilt from edited offsets or particulars included. Below, for the speed and
 heading chosen in the view toolbar: the roll RAO with and without the viscous damping (labelled with
 the amplitude it was linearised at), the damping by component against the encounter frequency as B̂
 (the simplified method's B̂ beside Ikeda's total), and a simulated roll-decay curve from the same model.
@@ -19,6 +20,21 @@ from . import bridge
 from .plots import COLORS
 
 COMPONENT_ORDER = ("friction", "eddy", "lift", "wave", "bilge_keel_normal", "bilge_keel_hull")
+FIELD_NAMES = {"length": "keel length", "breadth": "keel breadth", "x_center": "keels' middle x"}
+FIELD_HELP = {"length": "length of one keel along the hull, m, > 0",
+              "breadth": "breadth (height) of a keel normal to the hull, m, > 0 and below B/2 and d",
+              "x_center": "middle of the keels from midship, m, + forward; empty: 0, at midship"}
+BAD_STYLE = "background: #ffd6d6;"
+SHORT_LABELS = {"friction": "friction", "eddy": "eddy", "lift": "hull lift", "wave": "wave (strip theory)",
+                "bilge_keel_normal": "bilge keels: normal force", "bilge_keel_hull": "bilge keels: hull pressure"}
+METHOD_NAMES = {"ikeda": "Ikeda's method", "simplified": "the simplified Ikeda method"}
+
+
+def keel_text(k) -> str:
+    """The keels in words."""
+    if k is None:
+        return "no bilge keels"
+    return f"a pair of bilge keels, each {k.length:g} m long and {k.breadth:g} m broad, middle at x = {k.x_center:g} m"
 
 
 class RollPanel(QWidget):
@@ -30,18 +46,22 @@ class RollPanel(QWidget):
         window.run_controller().stopped.connect(self.refresh)  # a finished, failed or cancelled run
         lay = QVBoxLayout(self)
         row = QHBoxLayout()
-        row.addWidget(QLabel("Bilge keels (pair):"))
+        title = QLabel("<b>Bilge keels</b> (a pair, port and starboard):")
+        title.setToolTip("Bilge keels damp roll; only Ikeda's method (roll_damping 'ikeda') counts them")
+        row.addWidget(title)
         self.edits = {}
-        for key, label, tip in (("length", "length m", "length of one keel along the hull, m"),
-                                ("breadth", "breadth m", "breadth (height) of a keel, m"),
-                                ("x_center", "middle x m", "middle of the keels from midship, + forward, m")):
+        for key, label in (("length", "length"), ("breadth", "breadth"), ("x_center", "middle at x")):
             row.addWidget(QLabel(label))
             e = QLineEdit()
-            e.setToolTip(tip)
-            e.setMaximumWidth(80)
+            e.setToolTip(FIELD_HELP[key])
+            e.setPlaceholderText("0 (midship)" if key == "x_center" else "none")
+            e.setMaximumWidth(90)
+            e.returnPressed.connect(self.apply_keels)
             self.edits[key] = e
             row.addWidget(e)
-        self.apply_button = QPushButton("Apply to hull")
+            row.addWidget(QLabel("m"))
+        self.apply_button = QPushButton("Apply")
+        self.apply_button.setToolTip("use these keels in the next strip run and in the saved project")
         self.apply_button.clicked.connect(self.apply_keels)
         self.remove_button = QPushButton("No keels")
         self.remove_button.clicked.connect(self.remove_keels)
@@ -52,58 +72,95 @@ class RollPanel(QWidget):
         self.keel_label = QLabel("")
         self.keel_label.setWordWrap(True)
         lay.addWidget(self.keel_label)
-        self.info = QLabel("run the strip theory with roll_damping 'ikeda' or 'simplified' (Strip options)")
+        self.info = QLabel("")
         self.info.setWordWrap(True)
         lay.addWidget(self.info)
         self.plots = pg.GraphicsLayoutWidget()
         lay.addWidget(self.plots, 1)
         self.p_rao = self.plots.addPlot(row=0, col=0, title="Roll RAO")
-        self.p_rao.setLabel("bottom", "λ/L")
-        self.p_rao.setLabel("left", "|roll| deg/m")
+        self.p_rao.setLabel("bottom", "wavelength / ship length λ/L")
+        self.p_rao.setLabel("left", "roll amplitude per wave amplitude", units="deg/m")
         self.p_rao.addLegend(offset=(-10, 10))
         self.c_with = self.p_rao.plot([], [], pen=pg.mkPen(COLORS[0], width=2), name="with viscous damping")
         self.c_without = self.p_rao.plot([], [], pen=pg.mkPen(COLORS[1], width=2, style=Qt.DashLine), name="wave damping only")
-        self.p_comp = self.plots.addPlot(row=0, col=1, title="Damping by component (B̂)")
-        self.p_comp.setLabel("bottom", "ω_e rad/s")
-        self.p_comp.setLabel("left", "B̂44")
-        self.p_comp.addLegend(offset=(10, 10))
-        self.c_comp = {k: self.p_comp.plot([], [], pen=pg.mkPen(COLORS[n % len(COLORS)], width=2), name=k)
+        self.p_comp = self.plots.addPlot(row=0, col=1, title="Roll damping by component")
+        self.p_comp.setLabel("bottom", "encounter frequency ω_e", units="rad/s")
+        self.p_comp.setLabel("left", "B̂44 = B44/(ρ∇B²)·√(B/2g)")
+        self.c_comp = {k: self.p_comp.plot([], [], pen=pg.mkPen(COLORS[n % len(COLORS)], width=2))
                        for n, k in enumerate(COMPONENT_ORDER)}
-        self.c_total = self.p_comp.plot([], [], pen=pg.mkPen("k", width=2), name="total (Ikeda)")
-        self.c_simpl = self.p_comp.plot([], [], pen=pg.mkPen("k", width=1, style=Qt.DashLine), name="simplified method")
-        self.p_decay = self.plots.addPlot(row=1, col=0, colspan=2, title="Simulated roll decay (same damping model)")
-        self.p_decay.setLabel("bottom", "t s")
-        self.p_decay.setLabel("left", "roll deg")
+        self.c_total = self.p_comp.plot([], [], pen=pg.mkPen("k", width=2))
+        self.c_simpl = self.p_comp.plot([], [], pen=pg.mkPen("k", width=1, style=Qt.DashLine))
+        # the legend beside the plot, not over its curves (eight entries hid half of them at 1280 × 720)
+        self.comp_legend = pg.LegendItem(colCount=1, labelTextSize="8pt")
+        self.plots.addItem(self.comp_legend, row=0, col=2)
+        for k, c in self.c_comp.items():
+            self.comp_legend.addItem(c, SHORT_LABELS[k])
+        self.comp_legend.addItem(self.c_total, "total (Ikeda)")
+        self.comp_legend.addItem(self.c_simpl, "simplified method")
+        self.p_decay = self.plots.addPlot(row=1, col=0, colspan=3, title="Simulated roll decay (same damping model)")
+        self.p_decay.setLabel("bottom", "time", units="s")
+        self.p_decay.setLabel("left", "roll angle", units="deg")
         self.c_decay = self.p_decay.plot([], [], pen=pg.mkPen(COLORS[0], width=2))
+        for p in (self.p_rao, self.p_comp, self.p_decay):
+            for ax in ("left", "bottom"):
+                p.getAxis(ax).enableAutoSIPrefix(False)  # deg and rad/s as they are, never "k deg" or "m rad/s"
         self.show_keels()
 
     # --- keels ------------------------------------------------------------------------------
     def show_keels(self):
-        """Fill the fields from the window's hull."""
-        k = getattr(self._win.hull, "bilge_keels", None) if self._win.hull is not None else None
+        """Fill the fields from the window's keels (the user's input: ``window.bilge_keels``)."""
+        k = getattr(self._win, "bilge_keels", None)
         for key, e in self.edits.items():
             e.setText("" if k is None else f"{getattr(k, key):g}")
-        self.keel_label.setText("no bilge keels" if k is None else
-                                f"bilge keels {k.length:g} m × {k.breadth:g} m at x = {k.x_center:g} m")
+            e.setStyleSheet("")
+        self.keel_label.setStyleSheet("")
+        self.keel_label.setText(keel_text(k))
+
+    def _refuse(self, key: str | None, text: str) -> bool:
+        for k, e in self.edits.items():
+            e.setStyleSheet(BAD_STYLE if k == key else "")
+        self.keel_label.setStyleSheet("color: #b00000;")
+        self.keel_label.setText(f"✗ {text}")
+        return False
 
     def apply_keels(self) -> bool:
-        """Put the keels typed on the window's hull; False (the reason shown) when they are refused."""
-        if self._win.hull is None:
-            self.keel_label.setText("no hull to put keels on")
-            return False
+        """The keels typed become the window's (they go on every hull it runs, saves or rebuilds); False,
+        with the reason shown beside the field, when they are refused."""
+        vals = {}
+        for key, e in self.edits.items():
+            text = e.text().strip().replace(",", ".")
+            if not text and key == "x_center":
+                text = "0"
+            try:
+                vals[key] = float(text)
+            except ValueError:
+                return self._refuse(key, f"{FIELD_NAMES[key]}: "
+                                    + (f"'{e.text()}' is not a number" if text else "a value is needed")
+                                    + f" ({FIELD_HELP[key]})")
         try:
-            vals = {k: float(e.text() or ("0" if k == "x_center" else "nan")) for k, e in self.edits.items()}
-            self._win.hull = self._win.hull.with_bilge_keels(bridge.bilge_keels(**vals))
-        except ValueError as exc:  # bridge.InputError is a ValueError: it names the field
-            self.keel_label.setText(f"✗ {exc}")
-            return False
+            k = bridge.bilge_keels(**vals)
+            if self._win.hull is not None:
+                self._win.hull.with_bilge_keels(k)  # keels the hull can carry (within its ends, below B/2, d)
+        except bridge.InputError as exc:
+            pr = exc.problems[0]
+            key = str(pr.field).removeprefix("bilge_keels.")
+            return self._refuse(key if key in self.edits else None,
+                                f"{FIELD_NAMES.get(key, key)} {pr.value:g} m: allowed {pr.allowed}"
+                                if isinstance(pr.value, float) else str(exc))
+        changed = getattr(self._win, "bilge_keels", None) != k
+        self._win.bilge_keels = k
         self.show_keels()
-        self.keel_label.setText(self.keel_label.text() + " (applied: run again to see them)")
+        if changed:
+            self._win._mark_dirty()
+            self.keel_label.setText(self.keel_label.text() + " — run the strip theory again (F5) to see them")
+        if self._win.m_opt.text("roll_damping").strip().lower() != "ikeda":
+            self.keel_label.setText(self.keel_label.text() + " (only roll_damping 'ikeda' counts bilge keels)")
         return True
 
     def remove_keels(self):
-        if self._win.hull is not None:
-            self._win.hull = self._win.hull.with_bilge_keels(None)
+        if getattr(self._win, "bilge_keels", None) is not None:
+            self._win.bilge_keels = None
+            self._win._mark_dirty()
         self.show_keels()
 
     # --- drawing -----------------------------------------------------------------------------
@@ -122,8 +179,11 @@ class RollPanel(QWidget):
         if view is None:
             for c in [self.c_with, self.c_without, self.c_total, self.c_simpl, self.c_decay, *self.c_comp.values()]:
                 c.setData([], [])
-            self.info.setText("no viscous roll damping in the shown run: set Strip options roll_damping to "
-                              "'ikeda' or 'simplified' and run the strip theory")
+            self.p_rao.setTitle("Roll RAO")
+            self.p_decay.setTitle("Simulated roll decay (same damping model)")
+            self.info.setText("The shown run has no viscous roll damping: set roll_damping to 'ikeda' or "
+                              "'simplified' on the Strip options tab and run the strip theory (F5)."
+                              if r is not None else "Run the strip theory (▶ Run strip, F5) to see the roll damping.")
             return
         wl, we = view["wavelength_ratios"], view["omega_e"]
         self.c_with.setData(wl, np.degrees(view["with"]))
@@ -134,16 +194,21 @@ class RollPanel(QWidget):
         self.c_total.setData(we[order], np.asarray(view["b_hat"]["total"])[order])
         self.c_simpl.setData(we[order], np.asarray(view["simplified"])[order])
         amp = view["amplitude_deg"]
-        how = (f"iterated in regular waves of {view['wave_amplitude_m']:g} m: roll amplitude "
+        method = METHOD_NAMES.get(view["method"], str(view["method"]))
+        how = (f"iterated in regular waves of {view['wave_amplitude_m']:g} m amplitude: roll amplitude "
                f"{np.nanmin(amp):.3g}-{np.nanmax(amp):.3g}°" + ("" if view["converged"] else " (some did not converge)")
-               if view["mode"] == "regular waves" else f"linearised at {float(np.nanmax(amp)):g}°")
-        self.p_rao.setTitle(f"Roll RAO ({view['method']}, {how})")
+               if view["mode"] == "regular waves" else f"linearised at a roll amplitude of {float(np.nanmax(amp)):g}°")
+        short = {"ikeda": "Ikeda", "simplified": "simplified Ikeda"}.get(view["method"], str(view["method"]))
+        self.p_rao.setTitle(f"Roll RAO ({short}, {how.replace('a roll amplitude of ', '')})")
         d = view["decay"]
         if d is None:
             self.c_decay.setData([], [])
             self.p_decay.setTitle("no roll decay: the roll natural frequency is outside the run's frequencies")
         else:
             self.c_decay.setData(d.t, np.degrees(d.roll))
-            self.p_decay.setTitle(f"Simulated roll decay: ω_n {d.omega_n:.3g} rad/s, ζ(φ0) {d.zeta_initial:.3f}, "
-                                  f"B1 {d.B1:.3g} N·m·s, B2 {d.B2:.3g} N·m·s²")
-        self.info.setText(f"viscous roll damping: {view['method']}, {how}; the wave part is the strip's own B44")
+            self.p_decay.setTitle(f"Simulated roll decay from {float(np.degrees(d.roll[0])):g}°: natural frequency "
+                                  f"{d.omega_n:.3g} rad/s, damping {d.zeta_initial:.3f} of critical at the start")
+        keels = getattr(self._win, "bilge_keels", None)
+        self.info.setText(f"Viscous roll damping by {method} (friction, eddies, lift"
+                          + (", bilge keels" if keels is not None and view["method"] == "ikeda" else "")
+                          + f") added to the strip theory's wave damping, {how}.")

@@ -21,7 +21,7 @@ def test_roll_tab_shows_the_damping_of_the_run(make_window, qtbot, small):
     w.plot_tabs.setCurrentWidget(panel)
     panel.edits["length"].setText("0.5")
     panel.edits["breadth"].setText("0.01")
-    assert panel.apply_keels() and w.hull.bilge_keels.length == 0.5
+    assert panel.apply_keels() and w.bilge_keels.length == 0.5 and w.dirty
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
         assert w.run_strip() is True
     rd = w.strip.roll_damping
@@ -37,7 +37,8 @@ def test_roll_tab_shows_the_damping_of_the_run(make_window, qtbot, small):
     _x, bk = panel.c_comp["bilge_keel_hull"].getData()
     assert np.all(np.asarray(bk) > 0)
     panel.edits["length"].setText("-1")
-    assert not panel.apply_keels() and "bilge_keels.length" in panel.keel_label.text()
+    assert not panel.apply_keels() and "keel length -1 m: allowed a finite length > 0 m" in panel.keel_label.text()
+    assert w.bilge_keels.length == 0.5  # a refused entry changes nothing
     set_cell(w.m_opt, "roll_damping", "none")
     with qtbot.waitSignal(w.run_controller().stopped, timeout=120000):
         assert w.run_strip() is True

@@ -79,13 +79,13 @@ class RollPanel(QWidget):
         lay.addWidget(self.plots, 1)
         self.p_rao = self.plots.addPlot(row=0, col=0, title="Roll RAO")
         self.p_rao.setLabel("bottom", "wavelength / ship length λ/L")
-        self.p_rao.setLabel("left", "roll amplitude per wave amplitude", units="deg/m")
-        self.p_rao.addLegend(offset=(-10, 10))
+        self.p_rao.setLabel("left", "roll / ζa", units="deg/m")  # ζa the wave amplitude (the info line says so)
+        self.p_rao.addLegend(offset=(10, 10))  # top left: the curves are low there, the peak is in the middle
         self.c_with = self.p_rao.plot([], [], pen=pg.mkPen(COLORS[0], width=2), name="with viscous damping")
         self.c_without = self.p_rao.plot([], [], pen=pg.mkPen(COLORS[1], width=2, style=Qt.DashLine), name="wave damping only")
         self.p_comp = self.plots.addPlot(row=0, col=1, title="Roll damping by component")
         self.p_comp.setLabel("bottom", "encounter frequency ω_e", units="rad/s")
-        self.p_comp.setLabel("left", "B̂44 = B44/(ρ∇B²)·√(B/2g)")
+        self.p_comp.setLabel("left", "B44·√(B/2g)/(ρ∇B²)")  # B̂44, ROLL.md (1): one scale for every ship
         self.c_comp = {k: self.p_comp.plot([], [], pen=pg.mkPen(COLORS[n % len(COLORS)], width=2))
                        for n, k in enumerate(COMPONENT_ORDER)}
         self.c_total = self.p_comp.plot([], [], pen=pg.mkPen("k", width=2))
@@ -99,8 +99,10 @@ class RollPanel(QWidget):
         self.comp_legend.addItem(self.c_simpl, "simplified method")
         self.p_decay = self.plots.addPlot(row=1, col=0, colspan=3, title="Simulated roll decay (same damping model)")
         self.p_decay.setLabel("bottom", "time", units="s")
-        self.p_decay.setLabel("left", "roll angle", units="deg")
+        self.p_decay.setLabel("left", "roll", units="deg")
         self.c_decay = self.p_decay.plot([], [], pen=pg.mkPen(COLORS[0], width=2))
+        self.plots.ci.layout.setRowStretchFactor(0, 3)  # the RAO and the components taller than the decay:
+        self.plots.ci.layout.setRowStretchFactor(1, 2)  # their axis labels stay whole at 1280 × 720
         for p in (self.p_rao, self.p_comp, self.p_decay):
             for ax in ("left", "bottom"):
                 p.getAxis(ax).enableAutoSIPrefix(False)  # deg and rad/s as they are, never "k deg" or "m rad/s"
@@ -211,4 +213,5 @@ class RollPanel(QWidget):
         keels = getattr(self._win, "bilge_keels", None)
         self.info.setText(f"Viscous roll damping by {method} (friction, eddies, lift"
                           + (", bilge keels" if keels is not None and view["method"] == "ikeda" else "")
-                          + f") added to the strip theory's wave damping, {how}.")
+                          + f") added to the strip theory's wave damping, {how}. The roll RAO is the roll "
+                          "amplitude per metre of wave amplitude ζa.")

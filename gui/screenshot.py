@@ -29,6 +29,7 @@ def main(argv=None) -> int:
     ap.add_argument("--speed", type=float, help="the Froude number to show")
     ap.add_argument("--heading", type=float, help="the heading to show, degrees")
     ap.add_argument("--no-run", action="store_true", help="no strip run")
+    ap.add_argument("--keels", metavar="L,B[,X]", help="type a pair of bilge keels on the Roll damping tab, m")
     args = ap.parse_args(argv)
 
     from PySide6.QtCore import QEventLoop, QSettings, QTimer
@@ -51,6 +52,10 @@ def main(argv=None) -> int:
         name, _, value = rest.partition("=")
         m = tables[table.lower()]
         m.setData(m.index(m.names().index(name), 2), value)  # as the cell editor does
+    if args.keels:
+        for e, v in zip(w.roll_panel.edits.values(), args.keels.split(",")):
+            e.setText(v)
+        w.roll_panel.apply_keels()
     app.processEvents()
     loop = QEventLoop()
     w.run_controller().stopped.connect(loop.quit)

@@ -6,6 +6,7 @@ saves are atomic (:mod:`gui.files`). Dialogs are injectable (``confirm``, ``ask_
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -140,7 +141,10 @@ class ProjectActions:
             try:
                 hull = record.hull_for(self.hull)
             except bridge.InputError:
-                record = None
+                try:  # keels this hull cannot carry (a shorter hull rebuilt): the rest is saved, the keels not
+                    hull = dataclasses.replace(record, bilge_keels=None).hull_for(self.hull)
+                except bridge.InputError:
+                    record = None
         project = bridge.Project()(hull=hull, conditions=record.conditions if record else bridge.Conditions()(),
                                    options=record.options if record else bridge.StripOptions()(),
                                    name=getattr(hull, "name", ""))

@@ -117,6 +117,14 @@ class RollPanel(QWidget):
             e.setStyleSheet("")
         self.keel_label.setStyleSheet("")
         self.keel_label.setText(keel_text(k))
+        if k is not None and self._win.hull is not None:
+            try:
+                self._win.hull.with_bilge_keels(k)
+            except bridge.InputError as exc:  # a hull rebuilt shorter or narrower since they were typed
+                self.keel_label.setStyleSheet("color: #8a5a00;")
+                self.keel_label.setText(f"⚠ {keel_text(k)}: they do not fit the hull as it is now "
+                                        f"({exc.problems[0].allowed}); runs refuse them and saves leave them out "
+                                        "until they are changed")
 
     def _refuse(self, key: str | None, text: str) -> bool:
         for k, e in self.edits.items():

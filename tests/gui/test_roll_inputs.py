@@ -64,6 +64,20 @@ def test_keels_go_through_a_project_and_a_new_ship_starts_without(window, make_w
     assert other.bilge_keels is None and other.roll_panel.keel_label.text() != ""
 
 
+def test_keels_a_rebuilt_hull_cannot_carry_are_said_and_the_rest_is_saved(window, cell, tmp_path):
+    assert _type_keels(window, "0.5", "0.01")
+    cell(window.m_part, "L", "0.45")  # shorter than one keel
+    cell(window.m_cond, "wavelength_ratios", "0.5, 1.25")
+    assert window.hull_from_particulars() is not None
+    window.roll_panel.show_keels()
+    assert "do not fit the hull as it is now" in window.roll_panel.keel_label.text()
+    assert window.run_strip() is False and "bilge_keels.x_center" in window.problem_label.text()
+    path = window.save_project(tmp_path / "short")
+    project = engine.load_project(path)
+    assert project.hull.bilge_keels is None and list(project.conditions.wavelength_ratios) == [0.5, 1.25]
+    assert window.bilge_keels == KEELS.__class__(0.5, 0.01)  # still the user's, to change or take off
+
+
 @pytest.mark.parametrize("length, breadth, x_center, field, said", [
     ("abc", "0.01", "", "length", "keel length: 'abc' is not a number"),
     ("", "0.01", "", "length", "keel length: a value is needed"),

@@ -186,7 +186,8 @@ class MainWindow(InputPanel, ResultsArea, Panel3DRun, StripRun, SectionsJob, Imp
         c = self._imp_run.shutdown(timeout_ms)
         d = self.study_tab.shutdown(timeout_ms)  # the Study tab's run (gui/study_tab.py)
         e = self.shutdown_panel3d(timeout_ms)  # the 3D run (gui/panel3d_run.py)
-        return a and b and c and d and e
+        f = self._exp_run.shutdown(timeout_ms) if getattr(self, "_exp_run", None) is not None else True  # exports
+        return a and b and c and d and e and f
 
     def conventions_dialog(self) -> ConventionsDialog:
         if self._conventions is None:

@@ -33,6 +33,7 @@ def main(argv=None) -> int:
     ap.add_argument("--run-3d", action="store_true", help="also run the 3D panel method (Fn 0) and wait for it")
     ap.add_argument("--mesh-3d", type=int, nargs=3, metavar=("N_LENGTH", "N_GIRTH", "N_LID"),
                     help="the 3D mesh (default: the engine's)")
+    ap.add_argument("--keels", metavar="L,B[,X]", help="type a pair of bilge keels on the Roll damping tab, m")
     args = ap.parse_args(argv)
 
     from PySide6.QtCore import QEventLoop, QSettings, QTimer
@@ -57,6 +58,10 @@ def main(argv=None) -> int:
         name, _, value = rest.partition("=")
         m = tables[table.lower()]
         m.setData(m.index(m.names().index(name), 2), value)  # as the cell editor does
+    if args.keels:
+        for e, v in zip(w.roll_panel.edits.values(), args.keels.split(",")):
+            e.setText(v)
+        w.roll_panel.apply_keels()
     app.processEvents()
     loop = QEventLoop()
     w.run_controller().stopped.connect(loop.quit)

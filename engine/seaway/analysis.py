@@ -16,6 +16,7 @@ from ..errors import InputError
 from . import events, statistics
 from .points import Point
 from .responses import ResponseSet, unit_of
+from .roll_stochastic import PerMainResponses, RollLinearisationInfo, StochasticRoll, check_mode, run_label
 from .spectrum import Spectrum
 from .spreading import Spreading, heading_weights
 from .transfers import transfers_of
@@ -43,6 +44,10 @@ class SeawayResult:
     spreading_coverage: np.ndarray
     notes: tuple = field(default_factory=tuple)
     _rows: dict = field(default_factory=dict, repr=False)
+    roll_linearisation: object = None
+    """:class:`engine.seaway.roll_stochastic.RollLinearisationInfo`: the roll damping's linearisation the
+    statistics hold (the run's, or stochastic in this sea state with σ_φ̇ and φ_eq per speed and heading)."""
+    _roll: object = field(default=None, repr=False)
 
     @property
     def moments(self) -> dict:
@@ -205,8 +210,12 @@ class SeawayResult:
         return self.responses.spectrum_of(name, self.S, self.W, speed)
 
     def with_spectrum(self, spectrum) -> SeawayResult:
-        """The same run, points and spreading in another sea state (no strip run, no new transfers)."""
-        return _evaluate(self.responses, spectrum, self.spreading, self.W, self.spreading_coverage, self.notes)
+        """The same run, points and spreading in another sea state (no strip run, no new transfers; a
+        stochastic roll linearisation is redone for the new sea state: lateral re-solves only)."""
+        if self._roll is not None:
+            return _stochastic(self._roll, spectrum, self.spreading, self.W, self.spreading_coverage, self.notes)
+        return _evaluate(self.responses, spectrum, self.spreading, self.W, self.spreading_coverage, self.notes,
+                         self.roll_linearisation)
 
     def to_xarray(self):
         """The statistics as an xarray.Dataset: ``seaway_rms``, ``seaway_significant``,
@@ -247,7 +256,7 @@ class SeawayResult:
         return rows
 
 
-def _evaluate(rs: ResponseSet, spectrum, spreading, W, cov_d, notes=()) -> SeawayResult:
+def _evaluate(rs: ResponseSet, spectrum, spreading, W, cov_d, notes=(), roll=None, ctx=None) -> SeawayResult:
     tr = rs.transfers
     S = spectrum.density(tr.omega)
     forces = rs.mean_forces(S, W)
@@ -257,11 +266,30 @@ def _evaluate(rs: ResponseSet, spectrum, spreading, W, cov_d, notes=()) -> Seawa
     n = [x for x in notes if not x.startswith("sea state:")]
     n.append(f"sea state: {spectrum.describe()}; {spreading.describe()}; {100 * cov:.1f} % of the wave "
              f"spectrum's m0 lies in the transfers' range {tr.omega[0]:.3g}-{tr.omega[-1]:.3g} rad/s")
-    return SeawayResult(rs, spectrum, spreading, W, S, forces, cov, cov_d, tuple(n))
+    if roll is not None and roll.mode == "run":
+        n = [x for x in n if not x.startswith("roll linearisation:")] + [roll.describe()]
+    return SeawayResult(rs, spectrum, spreading, W, S, forces, cov, cov_d, tuple(n), roll_linearisation=roll,
+                        _roll=ctx)
+
+
+def _stochastic(ctx, spectrum, spreading, W, cov_d, notes=()) -> SeawayResult:
+    """The statistics with the roll damping linearised stochastically in ``spectrum`` (roll_stochastic.py)."""
+    S = spectrum.density(ctx.tr.omega)
+    X, same, h_of, info, extra = ctx.linearise(S, W, spreading.long_crested)
+    n_h = ctx.shape[1]
+    if np.all(same):  # nothing amplitude-dependent: the run's transfers and contraction, bit for bit
+        rs = ResponseSet.build(ctx.tr, ctx.points)
+    elif spreading.long_crested:
+        rs = ResponseSet.build(ctx.transfers_for(X, same, h_of, range(n_h)), ctx.points)
+    else:
+        rs = PerMainResponses([ResponseSet.build(ctx.transfers_for(X, same, h_of, [j]), ctx.points)
+                               for j in range(n_h)])
+    kept = [x for x in notes if not x.startswith(("roll linearisation:", "stochastic roll linearisation"))]
+    return _evaluate(rs, spectrum, spreading, W, cov_d, tuple(kept) + tuple(extra), info, ctx)
 
 
 def seaway(result, spectrum, *, spreading=None, points=None, method="exact", ar_method="liu2020",
-           n_omega=None) -> SeawayResult:
+           n_omega=None, roll_linearisation="run") -> SeawayResult:
     """Statistics of ``result`` in the sea state ``spectrum`` (API.md "Seaway").
 
     Parameters
@@ -277,6 +305,12 @@ def seaway(result, spectrum, *, spreading=None, points=None, method="exact", ar_
         Named points for the point responses (``"vertical_acceleration@bridge"``) and the events.
     n_omega : int, optional
         Points of the fine ω grid (default 240).
+    roll_linearisation : {'run', 'stochastic'}, default 'run'
+        'run': the strip RAOs as the run linearised its viscous roll damping (fixed roll amplitude or
+        regular waves). 'stochastic': for a strip run with ``roll_damping='ikeda'``/``'simplified'``, the
+        damping is re-linearised in this sea state on the RMS roll velocity, B_eq = B1 + √(8/π) σ_φ̇ B2,
+        per speed and main heading (roll_stochastic.py; sway, roll, yaw re-solved, no 2D solve).
+        ``.roll_linearisation`` says which, with σ_φ̇ and the equivalent amplitude.
 
     Returns
     -------
@@ -302,7 +336,20 @@ def seaway(result, spectrum, *, spreading=None, points=None, method="exact", ar_
     kw = {"method": method, "ar_method": ar_method}
     if n_omega is not None:
         kw["n_omega"] = int(n_omega)
+    mode = check_mode(roll_linearisation)
+    if mode == "stochastic" and not hasattr(result, "kochin_inputs"):
+        raise InputError.single("roll_linearisation", mode, "'run' for a formula result or Transfers (the "
+                                "stochastic linearisation re-solves a strip run's roll equations)")
     tr = transfers_of(result, **kw)
-    rs = ResponseSet.build(tr, pts)
     W, cov_d = heading_weights(tr.headings_deg, tr.headings_ext_deg, spreading)
-    return _evaluate(rs, spectrum, spreading, W, cov_d, tr.notes)
+    ctx = StochasticRoll(result, tr, method) if mode == "stochastic" else None
+    if ctx is not None and ctx.rl is not None:
+        ctx.points = pts
+        return _stochastic(ctx, spectrum, spreading, W, cov_d, tr.notes)
+    rs = ResponseSet.build(tr, pts)
+    notes = tr.notes
+    if ctx is not None:
+        notes += ("stochastic roll linearisation: nothing to linearise (the run has no amplitude-dependent roll "
+                  "damping, " + ctx.label + "); the run's RAOs are used unchanged",)
+    info = RollLinearisationInfo("run", run_label(result)) if hasattr(result, "kochin_inputs") else None
+    return _evaluate(rs, spectrum, spreading, W, cov_d, notes, info)

@@ -150,3 +150,28 @@ def test_with_spectrum_relinearises_and_bad_input_names_the_field(s175):
     tr = engine.seaway.from_strip(r, steady=False)
     with pytest.raises(engine.InputError, match="roll_linearisation"):
         engine.seaway(tr, engine.Spectrum.jonswap(3.0, 10.0), roll_linearisation="stochastic")
+
+
+def test_cli_json_and_excel_state_the_roll_linearisation(capsys, tmp_path):
+    import json
+
+    import openpyxl
+
+    from seasheet.engine import cli
+
+    xlsx = tmp_path / "r.xlsx"
+    argv = ["run", "--example", "s175", "--bilge-keels", "43.75,0.45", "--method", "strip", "--sections", "20",
+            "--panels", "12", "--froude", "0.15", "--headings", "90", "--wl-range", "0.3", "3", "12",
+            "--roll-damping", "ikeda", "--sea-state", "3", "12", "--roll-linearisation", "stochastic",
+            "--seaway-json", "-", "--xlsx", str(xlsx), "-q", "--no-progress"]
+    code = cli.main(argv)
+    out = capsys.readouterr()
+    assert code == 0, out.err
+    doc = json.loads(out.out)
+    amp = [v for v in doc["values"] if v["quantity"] == "roll_linearised_at_amplitude"]
+    assert len(amp) == 1 and 0 < amp[0]["value"] < math.radians(10.0) and amp[0]["unit"] == "rad"
+    assert any(n.startswith("roll linearisation: stochastic") for n in doc["notes"])
+    wb = openpyxl.load_workbook(xlsx)
+    texts = [str(c.value) for ws in wb.worksheets for row in ws.iter_rows() for c in row if c.value is not None]
+    assert any(t.startswith("roll linearisation: stochastic") for t in texts)
+    assert any(t.startswith("stochastic at σ_φ̇") for t in texts)  # the roll rows of the point responses

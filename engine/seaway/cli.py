@@ -7,6 +7,7 @@
     --spreading SPEC          long (default), cos2, cos-n:N or cos-2s:S
     --scatter FILE|example    a scatter diagram (.csv, .xlsx) for operability; 'example' is the IACS
                               Rec. 34 table shipped in resources/ (transcribed, not yet verified)
+    --roll-linearisation run|stochastic     the roll damping's linearisation in the sea state
     --seaway-json FILE, --seaway-csv FILE   the seaway exports ('-' for stdout)
 
 The criteria are the project's (``seaway.criteria``) or NORDFORSK 1987's merchant defaults. With an
@@ -17,6 +18,8 @@ The criteria are the project's (``seaway.criteria``) or NORDFORSK 1987's merchan
 from __future__ import annotations
 
 import dataclasses
+
+import numpy as np
 
 from ..errors import InputError, Problems
 
@@ -34,6 +37,9 @@ def add_arguments(run_parser) -> None:
                    help="long (default), cos2, cos-n:N or cos-2s:S (summed over the run's headings)")
     g.add_argument("--scatter", metavar="FILE", help="scatter diagram (.csv/.xlsx, layout in docs/seaway.md) for "
                    "operability; 'example' = the IACS Rec. 34 table (transcribed, not yet verified)")
+    g.add_argument("--roll-linearisation", choices=("run", "stochastic"), default="run",
+                   help="roll damping in the sea state: the run's linearisation (default) or stochastic on the RMS "
+                        "roll velocity in --sea-state (needs --roll-damping ikeda/simplified; docs/seaway.md)")
     g.add_argument("--seaway-json", metavar="FILE", help="write the seaway statistics as JSON; '-' for stdout")
     g.add_argument("--seaway-csv", metavar="FILE", help="write the seaway statistics as CSV; '-' for stdout")
 
@@ -122,7 +128,8 @@ def attach(args, content, hull, formula, strip, project_seaway=None):
     if args.scatter:
         scatter = ScatterDiagram.example() if args.scatter == "example" else ScatterDiagram.read(args.scatter)
     rep = build_report(sea_state_of(args), strip=strip, formula=formula, criteria=criteria, scatter=scatter,
-                       spreading=spreading_of(args.spreading))
+                       spreading=spreading_of(args.spreading),
+                       roll_linearisation=getattr(args, "roll_linearisation", "run"))
     return dataclasses.replace(content, seaway=rep)
 
 
@@ -152,6 +159,14 @@ def print_summary(content) -> None:
     if rep is None:
         return
     print(f"\nseaway: {rep.spectrum.describe()}; {rep.spreading.describe()}")
+    rl = getattr(rep.strip, "roll_linearisation", None) if rep.strip is not None else None
+    if rl is not None:
+        print(f"strip {rl.describe()}")
+        print("strip: Fn, β (deg), significant roll 4√m0 (deg), linearised at")
+        sr = np.degrees(rep.strip.significant("roll"))
+        for i, fn in enumerate(rep.strip.froude):
+            for j, b in enumerate(rep.strip.headings_deg):
+                print(f"  {fn:5.3g} {b:6.1f} {sr[i, j]:9.4g}  {rl.label(i, j)}")
     for side, r, op in rep.sides:
         print(f"\n{side}: Fn, β (deg), significant heave 4√m0 (m), mean added resistance (kN)"
               + (", operability (%)" if op is not None else ""))

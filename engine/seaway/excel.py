@@ -58,6 +58,9 @@ def _sea_states(ws, rep):
     s = rep.spectrum
     lines = [("spectrum", s.describe(), ""), ("Hs", s.Hs_m, "m"), ("Tp", s.Tp_s, "s"), ("Tz", s.Tz_s, "s"),
              ("T1", s.T1_s, "s"), ("spreading", rep.spreading.describe(), "")]
+    rl = getattr(rep.strip, "roll_linearisation", None) if rep.strip is not None else None
+    if rl is not None:
+        lines.append(("roll linearisation (strip)", rl.describe(), ""))
     for i, (k, v, u) in enumerate(lines, start=4):
         _put(ws, i, [k, v, u])
     row = 4 + len(lines) + 1
@@ -77,6 +80,17 @@ def _sea_states(ws, rep):
                                float(r.mean_sway_force[i, j]), float(r.mean_yaw_moment[i, j]), float(p[i, j]), d])
                 if d is not None:
                     _band_fill(ws.cell(row=row, column=8), d)
+    if rl is not None and rl.mode == "stochastic":
+        row += 2
+        _put(ws, row, ["side", "Fn", "heading β (deg)", "roll linearised at σ_φ̇ (rad/s)", "σ_φ (deg)",
+                       "φ_eq = √(9π/8)σ_φ (deg)", "iterations", "converged"])
+        _style_head(ws, row, 8)
+        for i, fn in enumerate(rep.strip.froude):
+            for j, b in enumerate(rep.strip.headings_deg):
+                row += 1
+                _put(ws, row, ["strip", float(fn), float(b), float(rl.sigma_roll_velocity[i, j]),
+                               float(np.degrees(rl.sigma_roll[i, j])), float(np.degrees(rl.roll_amplitude[i, j])),
+                               int(rl.iterations[i, j]), bool(rl.converged[i, j])])
     row += 2
     _put(ws, row, ["ω (rad/s)", "S(ω) (m²·s/rad)"])
     _style_head(ws, row, 2)
@@ -86,6 +100,11 @@ def _sea_states(ws, rep):
         _put(ws, row, [float(w), float(v)])
     ws.column_dimensions["A"].width = 22
     ws.column_dimensions["B"].width = 40
+
+
+def _roll_dependent(name) -> bool:
+    """Responses that move with the roll linearisation: the lateral DOFs and every lateral point response."""
+    return name in ("sway", "roll", "yaw") or name.startswith("lateral_")
 
 
 def _point_responses(ws, rep):
@@ -103,6 +122,9 @@ def _point_responses(ws, rep):
         head += [f"{side} RMS", f"{side} significant 4√m0", f"{side} Tz (s)"]
     if len(sides) == 2:
         head.append("RMS deviation (formula − strip)/|strip|")
+    rl = getattr(rep.strip, "roll_linearisation", None) if rep.strip is not None else None
+    if rl is not None:
+        head.append("roll linearisation (strip)")
     _put(ws, row, head)
     _style_head(ws, row, len(head))
     ref = sides[-1][1]
@@ -117,10 +139,13 @@ def _point_responses(ws, rep):
                     f, s = vals[0][0][i, j], vals[1][0][i, j]
                     d = float((f - s) / abs(s)) if (np.isfinite(f) and np.isfinite(s) and s != 0) else None
                     cells.append(d)
+                n_dev = len(cells)
+                if rl is not None:
+                    cells.append(rl.label(i, j) if _roll_dependent(name) else "")
                 row += 1
                 _put(ws, row, cells)
-                if len(sides) == 2 and cells[-1] is not None:
-                    _band_fill(ws.cell(row=row, column=len(cells)), cells[-1])
+                if len(sides) == 2 and cells[n_dev - 1] is not None:
+                    _band_fill(ws.cell(row=row, column=n_dev), cells[n_dev - 1])
     row += 2
     _put(ws, row, ["event", "point", "side", "Fn", "heading β (deg)", "probability per cycle", "per hour"])
     _style_head(ws, row, 7)

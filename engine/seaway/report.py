@@ -53,9 +53,11 @@ class SeawayReport:
 
 
 def build_report(spectrum, *, strip=None, formula=None, criteria=None, scatter=None, spreading=None,
-                 method="exact", ar_method="liu2020") -> SeawayReport:
+                 method="exact", ar_method="liu2020", roll_linearisation="run") -> SeawayReport:
     """Compute both sides (those given) in ``spectrum`` with the criteria's points, and operability over
-    ``scatter`` when given. ``criteria`` None: engine.seaway.nordforsk_merchant of the run's ship."""
+    ``scatter`` when given. ``criteria`` None: engine.seaway.nordforsk_merchant of the run's ship.
+    ``roll_linearisation`` ('run' or 'stochastic') for the strip side's statistics in ``spectrum``; the
+    operability uses the run's linearisation (its limiting Hs scales linearly; docs/seaway.md)."""
     from .criteria import nordforsk_merchant
 
     base = strip if strip is not None else formula
@@ -63,7 +65,8 @@ def build_report(spectrum, *, strip=None, formula=None, criteria=None, scatter=N
         p = base.particulars
         criteria = nordforsk_merchant(p.L, p.B, p.d)
     kw = {"spreading": spreading, "points": criteria.points}
-    s = seaway(strip, spectrum, method=method, **kw) if strip is not None else None
+    s = seaway(strip, spectrum, method=method, roll_linearisation=roll_linearisation, **kw) \
+        if strip is not None else None
     f = seaway(formula, spectrum, ar_method=ar_method, **kw) if formula is not None else None
     cmp = None
     if s is not None and f is not None:
@@ -103,6 +106,14 @@ def rows(rep: SeawayReport):
                     for j, b in enumerate(hd):
                         if np.isfinite(a[i, j]):
                             out.append((side, q, name, u, float(fn), float(b), None, float(a[i, j])))
+        rl = getattr(r, "roll_linearisation", None)
+        if rl is not None and rl.mode == "stochastic":  # what the lateral statistics are linearised at
+            for q, a, u in (("roll_linearised_at_sigma_roll_velocity", rl.sigma_roll_velocity, "rad/s"),
+                            ("roll_linearised_at_amplitude", rl.roll_amplitude, "rad"),
+                            ("roll_linearisation_iterations", rl.iterations.astype(float), "")):
+                for i, fn in enumerate(fr):
+                    for j, b in enumerate(hd):
+                        out.append((side, q, "roll", u, float(fn), float(b), None, float(a[i, j])))
         for q, a, u in (("mean_added_resistance", r.mean_added_resistance, "N"),
                         ("mean_sway_force", r.mean_sway_force, "N"), ("mean_yaw_moment", r.mean_yaw_moment, "N·m")):
             for i, fn in enumerate(fr):

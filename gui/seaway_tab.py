@@ -42,6 +42,7 @@ SPREADINGS = (("long-crested", ("long-crested", 2.0)), ("cos² (cos-n, n = 2)", 
 SIDE_PENS = {"strip": "#2F5597", "formula": "#C55A11"}
 SPEED_STYLES = (Qt.SolidLine, Qt.DashLine, Qt.DotLine, Qt.DashDotLine)
 CRITERIA_COLUMNS = ("on", "criterion", "response", "statistic", "limit", "unit")
+ROLL_LINEARISATIONS = (("run's linearisation", "run"), ("stochastic in this sea state", "stochastic"))
 
 
 class SeawayTab(QWidget):
@@ -78,6 +79,14 @@ class SeawayTab(QWidget):
         self.spreading = QComboBox()
         for lab, key in SPREADINGS:
             self.spreading.addItem(lab, key)
+        self.roll_lin = QComboBox()
+        for lab, key in ROLL_LINEARISATIONS:
+            self.roll_lin.addItem(lab, key)
+        self.roll_lin.setToolTip("viscous roll damping in the sea state: as the strip run linearised it, or "
+                                 "stochastically on the RMS roll velocity of this sea state (docs/seaway.md); "
+                                 "operability always uses the run's")
+        self.roll_label = QLabel("")
+        self.roll_label.setWordWrap(True)
         self.response = QComboBox()
         self.speed = QComboBox()
         self.heading = QComboBox()
@@ -85,14 +94,15 @@ class SeawayTab(QWidget):
         prow.addWidget(self.period)
         prow.addWidget(self.period_kind)
         for lab, w in (("spectrum", self.kind), ("Hs", self.hs), ("period", prow), ("JONSWAP γ", self.gamma),
-                       ("spreading", self.spreading), ("response", self.response), ("speed Fn", self.speed),
+                       ("spreading", self.spreading), ("roll damping", self.roll_lin),
+                       ("response", self.response), ("speed Fn", self.speed),
                        ("heading β", self.heading)):
             form.addRow(lab, w)
         self.hs.setToolTip("significant wave height Hs = 4√m0, m")
         self.period.setToolTip("period of the sea state, s: Tp (peak), Tz (zero up-crossing) or T1 (mean)")
         for w in (self.hs, self.period, self.gamma):
             w.valueChanged.connect(self.on_sea_state_edited)
-        for w in (self.kind, self.period_kind, self.spreading):
+        for w in (self.kind, self.period_kind, self.spreading, self.roll_lin):
             w.currentIndexChanged.connect(self.on_sea_state_edited)
         for w in (self.response, self.speed, self.heading):
             w.currentIndexChanged.connect(lambda *_: self.redraw(("spectra", "significant")))
@@ -109,6 +119,7 @@ class SeawayTab(QWidget):
         left = QWidget()
         lv = QVBoxLayout(left)
         lv.addLayout(form)
+        lv.addWidget(self.roll_label)
         lv.addWidget(self.scatter_label)
         lv.addWidget(self.scatter_button)
         lv.addWidget(QLabel("Criteria (NORDFORSK 1987 defaults, secondary sources: edit limit and 'on')"))
@@ -276,7 +287,8 @@ class SeawayTab(QWidget):
         """Response sets of both sides (the costly part: once per strip result and point set)."""
         sp, spr = self.spectrum(), self.spreading_record()
         pts = self.criteria.points
-        self.results = {"strip": self.sw.seaway(self.strip, sp, spreading=spr, points=pts)}
+        self.results = {"strip": self.sw.seaway(self.strip, sp, spreading=spr, points=pts,
+                                                roll_linearisation=self.roll_lin.currentData())}
         self.results["formula"] = self.sw.seaway(self.formula, sp, spreading=spr, points=pts)
         keep = self.response.currentText()
         self._building = True
@@ -292,7 +304,14 @@ class SeawayTab(QWidget):
         self.redraw()
 
     def _operability(self):
-        self.operability = {s: self.sw.operability(r, self.scatter, self.criteria) for s, r in self.results.items()}
+        """Operability of both sides, the strip side at the run's roll linearisation (the limiting Hs scales
+        linearly; a stochastic result of the current sea state would make the polar follow Hs and Tp)."""
+        out = {}
+        for s, r in self.results.items():
+            if getattr(r.roll_linearisation, "mode", "run") == "stochastic":
+                r = self.sw.seaway(self.strip, r.spectrum, spreading=r.spreading, points=self.criteria.points)
+            out[s] = self.sw.operability(r, self.scatter, self.criteria)
+        self.operability = out
 
     def on_sea_state_edited(self, *_):
         """An edit of the sea state: new spectrum, one contraction per side, curves updated (no strip run)."""
@@ -305,9 +324,12 @@ class SeawayTab(QWidget):
             self.note.setText(f"sea state: {exc}")
             return
         spr = self.spreading_record()
-        if spr != self.results["strip"].spreading:
+        mode = self.roll_lin.currentData()
+        was = getattr(self.results["strip"].roll_linearisation, "mode", "run")
+        if spr != self.results["strip"].spreading or (mode != was and self.strip.roll_damping is not None):
+            kw = {"strip": {"roll_linearisation": mode}, "formula": {}}
             self.results = {s: self.sw.seaway(self.strip if s == "strip" else self.formula, sp, spreading=spr,
-                                              points=self.criteria.points) for s in ("strip", "formula")}
+                                              points=self.criteria.points, **kw[s]) for s in ("strip", "formula")}
             self._operability()
             self.redraw()
         else:
@@ -364,6 +386,9 @@ class SeawayTab(QWidget):
             if key in parts:
                 for p in plots:
                     p.getViewBox().autoRange(padding=0.04)
+        rl = s.roll_linearisation
+        self.roll_label.setText("" if rl is None else f"strip {rl.describe()}. At Fn {s.froude[i]:g}, β "
+                                f"{s.headings_deg[j]:g}°, roll statistics: {rl.label(i, j)}")
         s_ar = s.mean_added_resistance[i, j]
         f_ar = self.results["formula"].mean_added_resistance[i, j]
         self.note.setText(f"{s.spectrum.describe()}; {s.spreading.describe()}. At Fn {s.froude[i]:g}, β "

@@ -116,6 +116,26 @@ def percent_operable(hs_lim_t, scatter: ScatterDiagram, rule="centre"):
     return 100.0 * np.einsum("...ht,ht->...", ok.astype(float), scatter.counts) / scatter.total
 
 
+def _roll_note(result) -> list:
+    """Which roll linearisation the limiting Hs holds (a strip run with viscous roll damping only)."""
+    info = getattr(result, "roll_linearisation", None)
+    if isinstance(result, SeawayResult):
+        if info is not None and info.mode == "stochastic":
+            return [f"{info.describe()} in {result.spectrum.describe()}: those RAOs serve every cell (the limiting "
+                    "Hs scales linearly; a linearisation per cell would not; docs/seaway.md)"]
+        label = info.run_label if info is not None else None
+    elif getattr(result, "roll_damping", None) is not None:
+        from .roll_stochastic import run_label
+
+        label = run_label(result)
+    else:
+        label = None
+    if label is None or "no amplitude-dependent" in label:
+        return []
+    return [f"roll: the run's linearisation ({label}) for every cell (the limiting Hs scales linearly; "
+            "docs/seaway.md)"]
+
+
 def operability(result, scatter, criteria, *, spectrum=None, spreading=None, rule="centre", method="exact",
                 ar_method="liu2020", n_omega=None) -> OperabilityResult:
     """Percentage operability per speed and heading (API.md "Seaway"; SEAWAY.md (38)-(42)).
@@ -167,6 +187,7 @@ def operability(result, scatter, criteria, *, spectrum=None, spreading=None, rul
     notes = [f"{tr.side}: operability over {scatter.label or 'the scatter diagram'} ({scatter.hs_m.size} Hs × "
              f"{scatter.periods_s.size} {scatter.period_kind}), {spectra_t[0].label} spectrum at Hs 1 m scaled "
              f"linearly; {spreading.describe()}; {rule} rule"]
+    notes += _roll_note(result)
     skipped = [c.name for q, c in enumerate(criteria.enabled) if not finite[q].any()]
     if skipped:
         notes.append(f"{tr.side}: criteria not evaluated on this side (their responses are not computed): "

@@ -128,10 +128,13 @@ class StochasticRoll:
         self.rao_run = result.rao(method, about="O")  # (n_s, n_h, n_w, 6)
         self.omega_run = np.asarray(result.omega, float)
         _, self.src, _ = mirrored_headings(result.headings_deg)
-        # linear interpolation in ω onto the seaway grid as a matrix (the rule of transfers._interp_series)
+        # linear interpolation in ω onto the seaway grid (the rule of transfers._interp_series) as two
+        # neighbours and a weight per fine point: no BLAS call for a tiny product (they stall on a busy machine)
         order = np.argsort(self.omega_run)
-        eye = np.eye(self.omega_run.size)[order]
-        self.P = np.stack([np.interp(tr.omega, self.omega_run[order], e) for e in eye.T], axis=1)  # (n_f, n_w)
+        ws = self.omega_run[order]
+        k = np.clip(np.searchsorted(ws, tr.omega, side="right") - 1, 0, ws.size - 2)
+        self.t = (tr.omega - ws[k]) / (ws[k + 1] - ws[k])
+        self.i0, self.i1 = order[k], order[k + 1]
 
     def damping(self, we, phi, U):
         """Viscous B44 of the run's model, summed as engine.roll.RollDamping.viscous sums it."""
@@ -141,7 +144,7 @@ class StochasticRoll:
     def _roll_fine(self, X4):
         """(…, n_w) roll RAO on the run's ω -> (…, n_f) on the seaway grid; NaN series as transfers does."""
         bad = ~np.all(np.isfinite(X4), axis=-1)
-        out = X4 @ self.P.T
+        out = X4[..., self.i0] * (1.0 - self.t) + X4[..., self.i1] * self.t
         if np.any(bad):
             out[bad] = _interp_series(self.omega_run, X4[bad], self.tr.omega)
         return out
@@ -218,7 +221,7 @@ class StochasticRoll:
         for j in mains:
             h = h_of[j]
             keep = same[:, j]  # (n_s, n_pair, n_w)
-            lat_o = np.where(keep[..., None], self.rao_run[:, h][..., _LAT], X[:, j] @ self.R_lat)
+            lat_o = np.where(keep[..., None], self.rao_run[:, h][..., _LAT], np.einsum("...i,ij->...j", X[:, j], self.R_lat))
             fine = np.moveaxis(_interp_series(self.omega_run, np.moveaxis(lat_o, -1, -2), tr.omega), -2, -1)
             unchanged = np.all(keep, axis=-1)  # (n_s, n_pair): the run's interpolated values stay bit for bit
             for k, hk in enumerate(self.src):  # mirrored per transfers._extend

@@ -7,7 +7,9 @@ linearised at:
 * at a fixed roll amplitude: B(φ_a) once;
 * in regular waves of amplitude ζ_a: φ_a = ζ_a |X4(B(φ_a))| solved per condition (:func:`consistent`);
 * in a sea state (stochastic linearisation, Roberts & Spanos): B_eq = B1 + √(8/π) σ_φ̇ B2 for the
-  damping moment B1 φ̇ + B2 φ̇|φ̇|, solved for σ_φ̇² = ∫ ω_e² |X4|² S(ω) dω (:func:`stochastic`).
+  damping moment B1 φ̇ + B2 φ̇|φ̇|, solved for σ_φ̇² = ∫ ω_e² |X4|² S(ω) dω (:func:`stochastic`; for a
+  strip run in a sea state with spreading, per speed and heading: engine/seaway/roll_stochastic.py,
+  ``engine.seaway(..., roll_linearisation="stochastic")``).
 
 The fixed point φ = F(φ) is found on log φ by regula falsi with the Illinois modification inside the
 bracket [φ_min, F(φ_min)] (F decreases as the damping grows with φ): TOL relative change in φ_a,

@@ -215,7 +215,8 @@ class StudyTab(QWidget):
                                "wavelength_ratios": wl},
                 "strip_options": {"n_panels": self.n_panels.value()},
                 "outputs": {"coefficients": {"wavelength_ratios": [1.0]}, "rao_peaks": {},
-                            "seastate": {"Hs_m": [self.hs.value()], "Tp_s": [self.tp.value()]}}}
+                            "seastate": {"Hs_m": [self.hs.value()], "Tp_s": [self.tp.value()]},
+                            "operability": {"scatter": "example"}}}
 
     def run(self) -> bool:
         """Start the study in the worker; False (with the reason shown) when the inputs do not validate."""

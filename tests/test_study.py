@@ -13,13 +13,13 @@ import pytest
 from seasheet import engine
 from seasheet.engine.study import InProcess, build_hull, executors, local_pool, make_variants, run_one, run_study
 from seasheet.engine.study.outputs import all_variables
-from seasheet.engine.study.seastate import Bretschneider, mean_response
 
 BASE = {"particulars": {"L": 100.0, "B": 15.0, "d": 6.0, "Cb": 0.6, "Cw": 0.75, "KG": 6.0}, "n_sections": 20}
 CONDITIONS = {"froude": [0.1, 0.2], "headings_deg": [180.0], "wavelength_ratios": [0.6, 1.0, 1.4, 2.0]}
 OPTIONS = {"n_panels": 8}
 OUTPUTS = {"coefficients": {"wavelength_ratios": [1.0], "names": ["A33", "B33", "A55", "B55", "E3", "X5"]},
-           "rao_peaks": {"dofs": ["heave", "pitch"]}, "seastate": {"Hs_m": [2.0, 4.0], "Tp_s": [8.0, 11.0]}}
+           "rao_peaks": {"dofs": ["heave", "pitch"]}, "seastate": {"Hs_m": [2.0, 4.0], "Tp_s": [8.0, 11.0]},
+           "operability": {"scatter": "example"}}
 
 
 def spec_of(parameters, kind="table", **kw):
@@ -74,10 +74,15 @@ def test_one_variant_equals_a_direct_run_bit_for_bit():
     assert same(r.values("heave_rao_peak_wavelength_ratio")[0, 1], wl[heave.argmax(axis=-1)])
     pitch_f = np.abs(np.broadcast_to(formula.rao_pitch, formula.shape))
     assert same(r.values("pitch_rao_peak")[0, 0], pitch_f.max(axis=-1))
-    raw = np.stack([formula.added_resistance_with_notes("stawave2")[0], strip.added_resistance("exact", "free")])
-    for s, (Hs, Tp) in enumerate(((2.0, 8.0), (4.0, 11.0))):
-        mean, _ = mean_response(Bretschneider(Hs, Tp_s=Tp), strip.omega, raw)
-        assert same(r.values("mean_added_resistance")[0, ..., s], mean)
+    # the sea states and the operability through engine.seaway, as a user would call it directly
+    for side, run in ((0, formula), (1, strip)):
+        for s, (Hs, Tp) in enumerate(((2.0, 8.0), (4.0, 11.0))):
+            sea = engine.seaway(run, engine.Spectrum.ittc(Hs, Tp=Tp), ar_method="stawave2")
+            assert same(r.values("mean_added_resistance")[0, side, ..., s], sea.mean_added_resistance)
+        op = engine.operability(run, engine.ScatterDiagram.example(),
+                                engine.nordforsk_merchant(hull.particulars.L, hull.particulars.B, hull.particulars.d))
+        assert same(r.values("operability")[0, side], op.percent)
+    assert np.isfinite(r.values("operability")).all() and (r.values("operability") > 0).all()
     assert r.hull_value("Cb")[0] == hull.particulars.Cb
 
 
@@ -150,12 +155,13 @@ def test_the_spec_names_every_field_that_is_wrong():
     bad = {"variants": {"kind": "lhs", "n": 0, "seed": -1, "parameters": {"Cb": [0.7, 0.6], "Cx": [1, 2]}},
            "base": {"particulars": {"L": -1, "B": 15, "d": 6, "Cb": 0.6, "Cw": 0.75}},
            "conditions": {"froude": [2.0]}, "methods": ["strip", "cfd"],
-           "outputs": {"seastate": {"Hs_m": [-3], "Tp_s": [9]}, "operability": {}}}
+           "outputs": {"seastate": {"Hs_m": [-3], "Tp_s": [9]}, "operability": {"criteria": "ittc", "rule": "edge"}}}
     with pytest.raises(engine.InputError) as err:
         engine.StudySpec.from_dict(bad)
     fields = {p.field for p in err.value.problems}  # all of them in one error, none twice
-    assert fields == {"conditions.froude", "outputs.operability", "variants.n", "variants.seed",
-                      "variants.parameters.Cb", "variants.parameters.Cx", "base.particulars.L", "methods"}
+    assert fields == {"conditions.froude", "outputs.seastate.Hs_m", "outputs.operability.criteria",
+                      "outputs.operability.rule", "variants.n", "variants.seed", "variants.parameters.Cb",
+                      "variants.parameters.Cx", "base.particulars.L", "methods"}
     bad.pop("conditions")
     bad["outputs"] = {"seastate": {"Hs_m": [-3], "Tp_s": [9]}}
     with pytest.raises(engine.InputError) as err:
@@ -231,22 +237,6 @@ def test_a_scaled_hull_is_the_hull_of_the_scaled_dimensions():
     # size of that discretisation difference at 10 panels
     np.testing.assert_allclose(np.abs(rs.rao()[..., 2]), np.abs(rd.rao()[..., 2]), rtol=1e-2)
     np.testing.assert_allclose(rs.added_mass[..., 2, 2], rd.added_mass[..., 2, 2], rtol=1e-2)
-
-
-def test_the_spectrum_has_the_energy_of_its_wave_height():
-    from scipy import integrate
-
-    # H_s = 4√m0 (ITTC 7.5-02-07-02.1): exactly in the T_p form; the T_1 form's rounded constants 173 and
-    # 691 give m0 = 173/(4·691)·H_s², 0.15 % above H_s²/16
-    for s, rel in ((Bretschneider(3.0, Tp_s=10.0), 1e-6), (Bretschneider(3.0, T1_s=8.0), 2e-3)):
-        m0, _ = integrate.quad(s.density, 0.05, np.inf, limit=200)  # below 0.05 rad/s: e^{-B/ω⁴} < 1e-300
-        assert m0 == pytest.approx(3.0**2 / 16.0, rel=rel)
-        assert m0 == pytest.approx(s.m0, rel=1e-6)
-        part, _ = integrate.quad(s.density, 0.4, 1.2)
-        assert s.covered(0.4, 1.2) == pytest.approx(part / s.m0, rel=1e-9)
-    s = Bretschneider(3.0, Tp_s=10.0)
-    w = np.linspace(0.3, 1.5, 20001)
-    assert w[np.argmax(s.density(w))] == pytest.approx(2 * math.pi / 10.0, abs=1e-4)  # the peak at ω_p
 
 
 def test_results_write_netcdf_and_a_tidy_table(tmp_path, serial):

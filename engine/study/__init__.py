@@ -11,13 +11,13 @@ cli.py (``seasheet study``).
 from __future__ import annotations
 
 from .executors import InProcess, dask_client, dask_executor, executor_for, local_pool
-from .outputs import OUTPUTS, Coefficients, RaoPeaks, SeaState
+from .outputs import OUTPUTS, Coefficients, Operability, RaoPeaks, SeaState
 from .result import StudyResult
 from .run import iter_study, run_study
 from .run_one import VariantResult, run_variant
 from .spec import Base, StudySpec, Variants, load_study
 from .variants import Variant, build_hull, make_variants
 
-__all__ = ["Base", "Coefficients", "InProcess", "OUTPUTS", "RaoPeaks", "SeaState", "StudyResult", "StudySpec",
+__all__ = ["Base", "Coefficients", "InProcess", "OUTPUTS", "Operability", "RaoPeaks", "SeaState", "StudyResult", "StudySpec",
            "Variant", "VariantResult", "Variants", "build_hull", "dask_client", "dask_executor", "executor_for",
            "iter_study", "load_study", "local_pool", "make_variants", "run_study", "run_variant"]

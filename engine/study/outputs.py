@@ -8,14 +8,15 @@ An output is a small frozen record with a ``name`` (its key in the spec's ``outp
 * ``compute(ctx)``: ``{variable: array}`` for one variant (:class:`Context`), NaN where a side is not run.
 
 Every variable has a leading ``side`` dimension ("formula", "strip"). Names, units and long names come
-from :mod:`engine.variables` where the quantity is one of its variables. :data:`OUTPUTS` registers them;
-``operability`` joins once engine.seaway lands (issue 16), and ``seastate`` then takes its spectrum there.
+from :mod:`engine.variables` where the quantity is one of its variables. :data:`OUTPUTS` registers them.
+``seastate`` and ``operability`` go through ``engine.seaway`` (issue 16): the sea state's statistics of
+each side are computed once per variant and shared (:attr:`Context.cache`).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -78,6 +79,7 @@ class Context:
     formula: object  # engine.FormulaResult or None
     strip: object  # engine.StripResult or None
     notes: list
+    cache: dict = field(default_factory=dict)  # {(side, key): a SeawayResult, ...} shared by the outputs
 
     @property
     def wavelength_ratios(self) -> np.ndarray:
@@ -203,7 +205,7 @@ FORMULA_RESISTANCE = ("stawave2", "liu2020")
 
 @dataclass(frozen=True)
 class SeaState:
-    """Mean added resistance in long-crested sea states (engine/study/seastate.py: Bretschneider/ITTC).
+    """Mean added resistance in long-crested sea states, by ``engine.seaway`` (docs/seaway.md, (34)).
 
     Parameters
     ----------
@@ -212,9 +214,12 @@ class SeaState:
     Tp_s : tuple of float
         Peak periods, s, paired with ``Hs_m`` (or give ``T1_s``, the mean periods).
     T1_s : tuple of float
-        Mean periods T_1, s (the ITTC form), instead of ``Tp_s``.
+        Mean periods T_1, s, instead of ``Tp_s``.
     formula_method : {'stawave2', 'liu2020'}
         The formula side's empirical added resistance; the strip side's is the 'exact' free ship's.
+
+    The spectrum is ``engine.Spectrum.ittc`` (ITTC/Bretschneider) and the sum ``engine.seaway``'s: the
+    RAOs and R_AW/ζa² on its fine ω grid over the run's frequency range.
     """
 
     Hs_m: tuple = (3.0,)
@@ -259,11 +264,12 @@ class SeaState:
         return d
 
     def spectra(self):
-        from .seastate import Bretschneider
+        """One ``engine.Spectrum.ittc`` per sea state."""
+        from ..seaway import Spectrum
 
         if self.Tp_s is not None:
-            return [Bretschneider(h, Tp_s=t) for h, t in zip(self.Hs_m, self.Tp_s)]
-        return [Bretschneider(h, T1_s=t) for h, t in zip(self.Hs_m, self.T1_s)]
+            return [Spectrum.ittc(h, Tp=t) for h, t in zip(self.Hs_m, self.Tp_s)]
+        return [Spectrum.ittc(h, T1=t) for h, t in zip(self.Hs_m, self.T1_s)]
 
     def variables(self, spec):
         dims, shape = _grid_dims(spec)
@@ -274,28 +280,104 @@ class SeaState:
                 "seastate_energy_fraction": (("seastate",), (n,),
                                              "Fraction of the spectrum's m0 within the run's wave frequencies", "-")}
 
+    def seaways(self, ctx: Context, run):
+        """engine.seaway of ``run`` in each sea state: the first computed, the others by ``with_spectrum``."""
+        from ..seaway import seaway
+
+        key = (id(run), "seastate")
+        if key not in ctx.cache:
+            spectra = self.spectra()
+            first = seaway(run, spectra[0], ar_method=self.formula_method)
+            ctx.cache[key] = [first] + [first.with_spectrum(s) for s in spectra[1:]]
+            ctx.cache[(id(run), "seaway")] = first
+            for r in ctx.cache[key]:
+                ctx.notes.extend(n for n in r.notes if n not in ctx.notes and not n.startswith("sea state:"))
+        return ctx.cache[key]
+
     def compute(self, ctx: Context):
-        from .seastate import mean_response
-
-        def formula_raw(f):
-            v, notes = f.added_resistance_with_notes(self.formula_method)
-            ctx.notes.extend(n for n in notes if n not in ctx.notes)
-            return v
-
-        raw = ctx.sides(lambda r: r.added_resistance("exact", "free"), formula_raw)  # (2, ns, nh, nw) N/m²
-        omega = ctx.omega
-        means, fractions = [], []
-        for s in self.spectra():
-            m, frac = mean_response(s, omega, raw)
-            means.append(m)
-            fractions.append(frac)
-        return {"mean_added_resistance": np.stack(means, -1), "seastate_energy_fraction": np.asarray(fractions)}
+        means = ctx.sides(lambda r: np.stack([w.mean_added_resistance for w in self.seaways(ctx, r)], -1),
+                          lambda f: np.stack([w.mean_added_resistance for w in self.seaways(ctx, f)], -1))
+        run = ctx.strip if ctx.strip is not None else ctx.formula
+        fractions = np.asarray([w.coverage for w in self.seaways(ctx, run)], float)
+        return {"mean_added_resistance": means, "seastate_energy_fraction": fractions}
 
 
-OUTPUTS = {cls.name: cls for cls in (Coefficients, RaoPeaks, SeaState)}
+CRITERIA = ("nordforsk_merchant",)
+
+
+@dataclass(frozen=True)
+class Operability:
+    """Percentage operability over a scatter diagram, by ``engine.operability`` (docs/seaway.md (38)-(42)).
+
+    Parameters
+    ----------
+    scatter : str
+        'example' (``engine.ScatterDiagram.example()``, the IACS Rec. 34 North Atlantic table, transcribed,
+        unverified) or the path of a CSV/XLSX scatter diagram (``engine.ScatterDiagram.read``; a relative
+        path is relative to the current folder when the study runs).
+    criteria : {'nordforsk_merchant'}
+        The criteria, evaluated for each variant's own L, B and d (``engine.seaway.nordforsk_merchant``).
+    rule : {'centre', 'upper'}
+        The cell rule of ``engine.operability``.
+
+    Long-crested, ITTC/Bretschneider in the scatter's period kind; a criterion a side cannot evaluate (roll
+    and lateral acceleration on the formula side) is left out on that side (engine.operability's notes).
+    """
+
+    scatter: str = "example"
+    criteria: str = "nordforsk_merchant"
+    rule: str = "centre"
+    name = "operability"
+
+    def check(self, p: Problems, spec, f="outputs.operability"):
+        if not isinstance(self.scatter, str) or not self.scatter:
+            p.add(f"{f}.scatter", self.scatter, "'example' or the path of a CSV/XLSX scatter diagram")
+        if self.criteria not in CRITERIA:
+            p.add(f"{f}.criteria", self.criteria, "'nordforsk_merchant'")
+        if self.rule not in ("centre", "upper"):
+            p.add(f"{f}.rule", self.rule, "'centre' or 'upper'")
+
+    def extra_wavelengths(self):
+        return ()
+
+    def to_dict(self):
+        return {"scatter": self.scatter, "criteria": self.criteria, "rule": self.rule}
+
+    def diagram(self):
+        from ..seaway import ScatterDiagram
+
+        return ScatterDiagram.example() if self.scatter == "example" else ScatterDiagram.read(self.scatter)
+
+    def criteria_for(self, hull):
+        from ..seaway import nordforsk_merchant
+
+        P = hull.particulars
+        return nordforsk_merchant(P.L, P.B, P.d)
+
+    def variables(self, spec):
+        dims, shape = _grid_dims(spec)
+        return {"operability": (dims, shape, "Percentage operability over the scatter diagram (NORDFORSK 1987 "
+                                "criteria, long-crested)", "%")}
+
+    def compute(self, ctx: Context):
+        from ..seaway import operability
+
+        scatter, crit = self.diagram(), self.criteria_for(ctx.hull)
+
+        def one(run):
+            # a side's seaway statistics (the seastate output's) bring their transfers: not built twice
+            src = ctx.cache.get((id(run), "seaway"), run)
+            op = operability(src, scatter, crit, rule=self.rule)
+            ctx.notes.extend(n for n in op.notes if n not in ctx.notes)
+            return op.percent
+
+        return {"operability": ctx.sides(one, one)}
+
+
+OUTPUTS = {cls.name: cls for cls in (Coefficients, RaoPeaks, SeaState, Operability)}
 """{name: output record type}: the outputs a spec may ask for (pluggable: add a record with the same methods)."""
 
-LATER = {"operability": "available once engine.seaway (issue 16) lands: its criteria and scatter diagram"}
+LATER: dict = {}
 
 
 def default_outputs() -> tuple:
@@ -328,7 +410,7 @@ def outputs_from(outs) -> tuple:
     else:
         for o in outs:
             if type(o) not in OUTPUTS.values():
-                p.add("outputs", type(o).__name__, "output records (Coefficients, RaoPeaks, SeaState) or a dict")
+                p.add("outputs", type(o).__name__, "output records (Coefficients, RaoPeaks, SeaState, Operability) or a dict")
             else:
                 records.append(o)
     names = [r.name for r in records]

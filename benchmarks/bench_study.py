@@ -42,7 +42,7 @@ def spec(n=200, methods=("formulas", "strip")):
         conditions={"froude": [0.1, 0.2], "headings_deg": [180.0], "wavelength_ratios": wl},
         methods=list(methods),
         outputs={"coefficients": {"wavelength_ratios": [1.0]}, "rao_peaks": {},
-                 "seastate": {"Hs_m": [3.0], "Tp_s": [10.0]}})
+                 "seastate": {"Hs_m": [3.0], "Tp_s": [10.0]}, "operability": {"scatter": "example"}})
 
 
 def subset(s, n):

@@ -10,7 +10,7 @@ that a kill would lose. Closing the generator cancels what is queued; what is sa
 from __future__ import annotations
 
 import time
-from concurrent.futures import FIRST_COMPLETED, CancelledError, wait
+from concurrent.futures import FIRST_COMPLETED, CancelledError, ProcessPoolExecutor, wait
 
 from ..errors import Cancelled, InputError
 from ..model import Progress
@@ -63,12 +63,16 @@ def iter_study(spec, executor=None, *, out=None, in_flight: int | None = None):
         limit = in_flight or 2 * capacity(ex)
         pending = {}
         queue = list(reversed(todo))
+        # a pool set its workers' kernel threads at their start; any other executor's worker threads (Dask's)
+        # set theirs in the call (numba's thread count is per thread): run_one.run_variant_one_thread
+        own = isinstance(ex, (InProcess, ProcessPoolExecutor))
         try:
             while queue or pending:
                 while queue and len(pending) < limit:
                     v = queue.pop()
                     try:  # looked up at call time: the module's function (tests count calls through it)
-                        pending[ex.submit(run_one.run_variant, spec, v)] = v.index
+                        fn = run_one.run_variant if own else run_one.run_variant_one_thread
+                        pending[ex.submit(fn, spec, v)] = v.index
                     except Exception as exc:  # noqa: BLE001 - a broken pool refuses work: each variant says so
                         results[v.index] = _executor_failure(v.index, exc)
                         yield Progress(len(results), total, f"variant {v.index} failed")

@@ -110,3 +110,41 @@ def run_variant(spec, variant) -> VariantResult:
         values = {k: np.asarray(v, float).reshape(shapes[k]) for k, v in values.items()}
     return VariantResult(variant.index, status, "; ".join(failed), values, figures, tuple(notes),
                          time.perf_counter() - t0, worker)
+
+
+_MALLOC_SET = False
+
+
+def roomy_malloc() -> bool:
+    """Let glibc keep freed memory in this process (``mallopt``: trim threshold 64 MiB, mmap threshold 32 MiB),
+    once per process; True if it was set. A Dask nanny starts its workers with ``MALLOC_TRIM_THRESHOLD_=65536``
+    (its ``distributed.nanny.pre-spawn-environ``), which hands every large temporary array back to the
+    system and faults it in again: a strip variant then took 1.6-2.5 times the CPU time it takes in a pool
+    (benchmarks/study.md, "Dask"). Not glibc (macOS, Windows, musl): nothing is done."""
+    global _MALLOC_SET
+    if _MALLOC_SET:
+        return True
+    import ctypes
+    import sys
+
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+        m_trim_threshold, m_mmap_threshold = -1, -3  # glibc malloc.h
+        _MALLOC_SET = bool(libc.mallopt(m_mmap_threshold, 32 << 20)) and bool(libc.mallopt(m_trim_threshold, 64 << 20))
+    except (OSError, AttributeError):
+        return False
+    return _MALLOC_SET
+
+
+def run_variant_one_thread(spec, variant) -> VariantResult:
+    """:func:`run_variant` for an executor whose workers are threads of a process of their own (a Dask
+    worker): the calling thread's compiled kernels on one thread (``numba.set_num_threads`` holds per
+    thread, so no pool initializer can do it there, and the parallel kernels' threads would compete with
+    the other workers for the cores), and glibc's malloc keeps its freed memory (:func:`roomy_malloc`)."""
+    import numba
+
+    numba.set_num_threads(1)
+    roomy_malloc()
+    return run_variant(spec, variant)

@@ -65,13 +65,21 @@ class StudyTab(QWidget):
         self.controller.cancelled.connect(lambda: self._end("cancelled"))
         self.controller.failed.connect(lambda msg: self._end(f"failed: {msg}"))
         controls = QScrollArea()  # the tab never sets the window's minimum size (1280 × 720 must fit)
-        controls.setWidget(self._build_controls())
+        inner = self._build_controls()
+        controls.setWidget(inner)
         controls.setWidgetResizable(True)
-        controls.setMinimumWidth(120)
+        controls.setHorizontalScrollBarPolicy(Qt.ScrollBarAlwaysOff)
+        controls.setMinimumWidth(250)
         controls.setMaximumWidth(380)
+        left = QWidget()
+        lv = QVBoxLayout(left)
+        lv.setContentsMargins(0, 0, 0, 0)
+        lv.addLayout(self._build_run_row())  # Run, progress and status stay in view above the scrolled inputs
+        lv.addWidget(controls, 1)
+        left.setMaximumWidth(380)
         lay = QHBoxLayout(self)
         lay.setContentsMargins(2, 2, 2, 2)
-        lay.addWidget(controls, 0)
+        lay.addWidget(left, 0)
         lay.addWidget(self._build_plots(), 1)
 
     # ------------------------------------------------------------------ controls
@@ -93,11 +101,13 @@ class StudyTab(QWidget):
                 s.setRange(-1.0, 100.0)
                 s.setSingleStep(0.01)
                 s.setValue(val)
+                s.setMaximumWidth(70)  # the controls' column must show low and high at 1280 × 720
                 spins.append(s)
             grid.addWidget(cb, r, 0)
             grid.addWidget(spins[0], r, 1)
             grid.addWidget(spins[1], r, 2)
             self.vary[name] = (cb, spins[0], spins[1])
+        grid.setColumnStretch(3, 1)  # the three columns at their own widths, so 'high' stays in view
         v.addLayout(grid)
         form = QFormLayout()
         self.n_variants = QSpinBox()
@@ -109,6 +119,7 @@ class StudyTab(QWidget):
         self.froude = QLineEdit("0.1, 0.2")
         self.headings = QLineEdit("180")
         self.wavelengths = QLineEdit("0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.4, 1.7, 2.0")
+        self.wavelengths.setCursorPosition(0)  # the list's start in view, not its end
         self.hs = QDoubleSpinBox()
         self.hs.setRange(0.1, 20.0)
         self.hs.setValue(3.0)
@@ -124,19 +135,24 @@ class StudyTab(QWidget):
         self.n_sections.setValue(24)
         self.where = QComboBox()
         self.where.addItems(list(WHERE))
-        for label, w, tip in (("variants (Latin hypercube)", self.n_variants, "number of variants, seeded"),
+        for label, w, tip in (("variants (LHS)", self.n_variants, "number of variants of a seeded Latin hypercube"),
                               ("seed", self.seed, "the same seed gives the same variants"),
                               ("Froude numbers", self.froude, "comma separated"),
                               ("headings, deg", self.headings, "180 head seas"),
                               ("λ/L", self.wavelengths, "the RAO peaks are searched on these"),
-                              ("Hs, m", self.hs, "sea state of the mean added resistance (Bretschneider/ITTC)"),
+                              ("Hs, m", self.hs, "sea state of the mean added resistance (ITTC/Bretschneider, engine.seaway)"),
                               ("Tp, s", self.tp, "peak period of that sea state"),
-                              ("panels per half section", self.n_panels, "strip options"),
+                              ("panels / half section", self.n_panels, "strip options"),
                               ("section intervals", self.n_sections, "even"),
                               ("run on", self.where, "the variants' executor")):
             w.setToolTip(tip)
             form.addRow(label, w)
         v.addLayout(form)
+        v.addStretch(1)
+        return box
+
+    def _build_run_row(self) -> QVBoxLayout:
+        v = QVBoxLayout()
         row = QHBoxLayout()
         self.run_button = QPushButton("▶ Run study")
         self.run_button.clicked.connect(self.run)
@@ -152,16 +168,7 @@ class StudyTab(QWidget):
         self.status = QLabel("set the ranges and run: the variants start from the window's particulars")
         self.status.setWordWrap(True)
         v.addWidget(self.status)
-        self.detail = QLabel("")
-        self.detail.setWordWrap(True)
-        self.detail.setTextInteractionFlags(Qt.TextSelectableByMouse)
-        v.addWidget(self.detail)
-        self.open_button = QPushButton("Open this variant in the window")
-        self.open_button.setEnabled(False)
-        self.open_button.clicked.connect(self.open_selected)
-        v.addWidget(self.open_button)
-        v.addStretch(1)
-        return box
+        return v
 
     def _build_plots(self) -> QWidget:
         box = QWidget()
@@ -198,8 +205,42 @@ class StudyTab(QWidget):
         self.versus.addItem(self.versus_points)
         for item in (self.formula_points, self.strip_points, self.versus_points):
             item.sigClicked.connect(self._on_clicked)
+        for p in (self.trend, self.versus):
+            for side in ("bottom", "left"):
+                p.getAxis(side).enableAutoSIPrefix(False)  # Cb as 0.55, not 550 (×0.001)
         v.addWidget(self.plots, 1)
+        below = QHBoxLayout()  # the clicked variant, beside the plots it was clicked on
+        self.detail = QLabel("click a point to see its variant")
+        self.detail.setWordWrap(True)
+        self.detail.setTextInteractionFlags(Qt.TextSelectableByMouse)
+        below.addWidget(self.detail, 1)
+        self.open_button = QPushButton("Open this variant in the window")
+        self.open_button.setEnabled(False)
+        self.open_button.clicked.connect(self.open_selected)
+        below.addWidget(self.open_button, 0, Qt.AlignTop)
+        v.addLayout(below)
         return box
+
+    def showEvent(self, event):
+        self.fit_cb_range()
+        super().showEvent(event)
+
+    def fit_cb_range(self):
+        """Keep the default Cb range below the window's Cw when Cw is not varied: Cb ≥ Cw is an impossible
+        hull (hull_from_particulars refuses it), so a first run of the defaults would record failures. A high
+        Cb the user typed (not the default) is left as it is."""
+        base = self._base() if self._base is not None else {}
+        cw = base.get("Cw") if isinstance(base, dict) else None
+        _, lo, hi = self.vary["Cb"]
+        default_hi = RANGES["Cb"][1]
+        if not (isinstance(cw, (int, float)) and math.isfinite(cw)) or self.vary["Cw"][0].isChecked():
+            return
+        if getattr(self, "_cb_hi_fitted", None) not in (None, hi.value()) and hi.value() != default_hi:
+            return  # typed by the user
+        fit = min(default_hi, math.floor((cw - 0.01) * 100.0) / 100.0)
+        if fit > lo.value():
+            hi.setValue(fit)
+            self._cb_hi_fitted = hi.value()
 
     # ------------------------------------------------------------------ the run
     def spec_dict(self) -> dict:

@@ -83,3 +83,21 @@ def test_cancel_stops_the_study_between_variants(qtbot):
         assert tab.run()
     qtbot.waitUntil(lambda: not tab.controller.running(), timeout=60000)
     assert tab.result is None and tab.status.text() == "cancelled" and tab.run_button.isEnabled()
+
+
+def test_the_default_cb_range_stays_below_the_windows_cw_and_a_typed_one_is_kept(qtbot):
+    # Cb ≥ Cw is an impossible hull (hull_from_particulars refuses it): the defaults must not ask for one
+    from seasheet.gui.study_tab import RANGES, StudyTab
+
+    tab = StudyTab(base=lambda: {**BASE, "Cw": 0.70})
+    qtbot.addWidget(tab)
+    tab.fit_cb_range()  # what showing the tab does (showEvent)
+    _, lo, hi = tab.vary["Cb"]
+    assert lo.value() == RANGES["Cb"][0] and hi.value() == pytest.approx(0.69)
+    hi.setValue(0.72)  # typed: kept, and the study records the impossible variants itself
+    tab.fit_cb_range()
+    assert hi.value() == pytest.approx(0.72)
+    roomy = StudyTab(base=lambda: dict(BASE))  # Cw 0.75: the default 0.75 is cut to 0.74
+    qtbot.addWidget(roomy)
+    roomy.fit_cb_range()
+    assert roomy.vary["Cb"][2].value() == pytest.approx(0.74)

@@ -303,6 +303,7 @@ class SeaState:
 
 
 CRITERIA = ("nordforsk_merchant",)
+_SCATTERS: dict = {}  # {scatter option: ScatterDiagram} of this process
 
 
 @dataclass(frozen=True)
@@ -344,9 +345,13 @@ class Operability:
         return {"scatter": self.scatter, "criteria": self.criteria, "rule": self.rule}
 
     def diagram(self):
+        """The scatter diagram, read once per process (every variant of a worker shares it)."""
         from ..seaway import ScatterDiagram
 
-        return ScatterDiagram.example() if self.scatter == "example" else ScatterDiagram.read(self.scatter)
+        if self.scatter not in _SCATTERS:
+            _SCATTERS[self.scatter] = (ScatterDiagram.example() if self.scatter == "example"
+                                       else ScatterDiagram.read(self.scatter))
+        return _SCATTERS[self.scatter]
 
     def criteria_for(self, hull):
         from ..seaway import nordforsk_merchant

@@ -1,5 +1,5 @@
 """Exit cost (issue 14): after a strip run and its far field, numba's long-lived objects are frozen out of
-the cyclic collector (engine/gc_freeze.py) and, unless the threaded assembly ran, numba's thread pool was
+the cyclic collector (engine/gc_freeze.py; the collector is on again after the first loads) and, unless the threaded assembly ran, numba's thread pool was
 never started (influence.use_parallel asks numba's configured thread count instead of launching the pool).
 Checked in a fresh interpreter; the exit time itself lives in benchmarks/profile.md."""
 
@@ -21,10 +21,10 @@ after_strip = gc.get_freeze_count()
 r.added_resistance()
 after_far = gc.get_freeze_count()
 from numba.np.ufunc import parallel
-print(influence.use_parallel(), parallel._is_initialized, after_strip > 0, after_far > after_strip)
+print(influence.use_parallel(), parallel._is_initialized, after_strip > 0, after_far > after_strip, gc.isenabled())
 """
 
 
 def test_a_run_freezes_numbas_objects_and_starts_no_thread_pool_it_does_not_use():
     out = subprocess.run([sys.executable, "-c", _RUN], capture_output=True, text=True, check=True, timeout=600)
-    assert out.stdout.strip().splitlines()[-1] == "False False True True"
+    assert out.stdout.strip().splitlines()[-1] == "False False True True True"

@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..gc_freeze import after_first_load
+from ..gc_freeze import first_load
 from .green import exp_e1
 
 
@@ -275,11 +275,10 @@ def assemble_fused(K, prep):
     out = [np.empty((nk, ns, P, N), complex) for _ in range(4)]
     rep, ptr, targets = prep.groups
     kernel = _assemble_parallel if use_parallel() else _assemble_serial
-    first = not kernel.signatures
-    kernel(np.ascontiguousarray(K, dtype=float), prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.c, prep.s,
-              prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"], N,
-              rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
-    if first:  # numba's objects from this load live until exit: out of the collector's way (gc_freeze.py)
-        after_first_load("bem2d.assembly")
+    # the first call loads the kernel: numba's objects from it live until exit (gc_freeze.py)
+    with first_load("bem2d.assembly", kernel):
+        kernel(np.ascontiguousarray(K, dtype=float), prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.c, prep.s,
+               prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"], N,
+               rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
     Ss, Ds, Sa, Da = out
     return {"sym": (Ss, Ds), "anti": (Sa, Da)}

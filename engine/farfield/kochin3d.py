@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import Problems
-from ..gc_freeze import after_first_load
+from ..gc_freeze import first_load
 from .inputs import KochinInputs
 from .simpson import SMALL_KH, Panels
 
@@ -151,10 +151,9 @@ def _stacked_matmul(a, b):
         return np.einsum("nij,njk->nik", a, b)
     a = np.ascontiguousarray(a, dtype=complex)
     b = np.ascontiguousarray(b, dtype=complex)
-    first = not stacked_matmul.signatures
-    out = stacked_matmul(a, b, np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex))
-    if first:  # numba's objects from this load live until exit: out of the collector's way (gc_freeze.py)
-        after_first_load("farfield.matmul")
+    out = np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex)
+    with first_load("farfield.matmul", stacked_matmul):  # the first call loads the kernel (gc_freeze.py)
+        stacked_matmul(a, b, out)
     return out
 
 

@@ -114,7 +114,68 @@ class SteadyResult:
     """(index tuple, reason) of the conditions whose motions are solved but whose steady forces are NaN."""
 
 
-class StripResult:
+class GridViews:
+    """The condition grid's read-only views, shared by the results laid on a :class:`ConditionGrid`
+    (StripResult, the 3D column's PanelResult): they need ``_grid``, ``g``, ``L``, ``_notes``, ``_failures``
+    and ``_a['failed']``."""
+
+    @property
+    def grid(self) -> ConditionGrid:
+        """The run's :class:`ConditionGrid`."""
+        return self._grid
+
+    @property
+    def shape(self) -> tuple:
+        """(n_speed, n_heading, n_wavelength)."""
+        return self._grid.shape
+
+    @property
+    def froude(self) -> np.ndarray:
+        """(n_speed,) Froude numbers."""
+        return self._grid.froude.copy()
+
+    @property
+    def headings_deg(self) -> np.ndarray:
+        """(n_heading,) wave headings β, deg (180 head seas)."""
+        return self._grid.headings_deg.copy()
+
+    @property
+    def wavelength_ratios(self) -> np.ndarray:
+        """(n_wavelength,) λ/L."""
+        return self._grid.wavelength_ratios.copy()
+
+    @property
+    def omega(self) -> np.ndarray:
+        """(n_wavelength,) wave frequency ω0, rad/s."""
+        return self._grid.omega.copy()
+
+    @property
+    def omega_e(self) -> np.ndarray:
+        """Signed encounter frequency on the grid, rad/s (seed 001 (3), Note 1; ω0 at zero speed)."""
+        return self._grid.omega_e.copy()
+
+    @property
+    def speed(self) -> np.ndarray:
+        """(n_speed,) ship speed U = Fn √(gL), m/s."""
+        return self._grid.froude * math.sqrt(self.g * self.L)
+
+    @property
+    def notes(self) -> list:
+        """What the run assumed or adjusted (complete when the result is built)."""
+        return list(self._notes)
+
+    @property
+    def failures(self) -> list:
+        """(index tuple, reason) for every condition left NaN by the run; empty when all solved."""
+        return list(self._failures)
+
+    @property
+    def failed(self) -> np.ndarray:
+        """Bool on the grid: the conditions left NaN."""
+        return self._a["failed"].copy()
+
+
+class StripResult(GridViews):
     """The result of :func:`engine.solve_strip`; see the module docstring for conventions.
 
     Parameters
@@ -167,66 +228,11 @@ class StripResult:
         self._kochin_inputs = None
         self._parts = ()  # the runs a concat_results joined: their steady forces are joined, not recomputed
 
-    # --- the grid -----------------------------------------------------------------------------
-    @property
-    def grid(self) -> ConditionGrid:
-        """The run's :class:`ConditionGrid`."""
-        return self._grid
-
-    @property
-    def shape(self) -> tuple:
-        """(n_speed, n_heading, n_wavelength)."""
-        return self._grid.shape
-
-    @property
-    def froude(self) -> np.ndarray:
-        """(n_speed,) Froude numbers."""
-        return self._grid.froude.copy()
-
-    @property
-    def headings_deg(self) -> np.ndarray:
-        """(n_heading,) wave headings β, deg (180 head seas)."""
-        return self._grid.headings_deg.copy()
-
-    @property
-    def wavelength_ratios(self) -> np.ndarray:
-        """(n_wavelength,) λ/L."""
-        return self._grid.wavelength_ratios.copy()
-
-    @property
-    def omega(self) -> np.ndarray:
-        """(n_wavelength,) wave frequency ω0, rad/s."""
-        return self._grid.omega.copy()
-
-    @property
-    def omega_e(self) -> np.ndarray:
-        """Signed encounter frequency on the grid, rad/s (seed 001 (3), Note 1)."""
-        return self._grid.omega_e.copy()
-
+    # --- the grid (GridViews gives grid, shape, froude, headings, wavelengths, ω, ω_e, speed, notes, failures)
     @property
     def encounter_region(self) -> np.ndarray:
         """Note 1's region per condition: 'head', 'beam', 'I', 'II', 'III' or 'zero'."""
         return self._grid.region.copy()
-
-    @property
-    def speed(self) -> np.ndarray:
-        """(n_speed,) ship speed U = Fn √(gL), m/s."""
-        return self._grid.froude * math.sqrt(self.g * self.L)
-
-    @property
-    def notes(self) -> list:
-        """What the run assumed or adjusted (complete when the result is built)."""
-        return list(self._notes)
-
-    @property
-    def failures(self) -> list:
-        """(index tuple, reason) for every condition left NaN by the run; empty when all solved."""
-        return list(self._failures)
-
-    @property
-    def failed(self) -> np.ndarray:
-        """Bool on the grid: the conditions left NaN."""
-        return self._a["failed"].copy()
 
     # --- coefficients, forces and motions -----------------------------------------------------
     @staticmethod

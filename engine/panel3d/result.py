@@ -8,11 +8,10 @@ the labelled dataset's ``exciting_method`` dimension has that one label. The rec
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from ..errors import InputError
+from ..results import GridViews
 from ..variables import DOF
 
 METHODS = ("exact",)
@@ -20,7 +19,7 @@ _ARRAYS = {"added_mass": (6, 6), "damping": (6, 6), "froude_krylov": (6,), "scat
            "rao": (6,), "drift_surge": (), "failed": ()}
 
 
-class PanelResult:
+class PanelResult(GridViews):
     """The result of :func:`engine.solve_3d` (module docstring).
 
     Parameters
@@ -59,61 +58,7 @@ class PanelResult:
         self._notes = tuple(notes)
         self._failures = tuple(sorted((tuple(int(v) for v in i), str(r)) for i, r in failures))
 
-    # --- the grid (as StripResult) ------------------------------------------------------------
-    @property
-    def grid(self):
-        """The run's engine.ConditionGrid."""
-        return self._grid
-
-    @property
-    def shape(self) -> tuple:
-        """(n_speed, n_heading, n_wavelength); n_speed is 1 (Fn = 0)."""
-        return self._grid.shape
-
-    @property
-    def froude(self) -> np.ndarray:
-        """(1,) the Froude number 0."""
-        return self._grid.froude.copy()
-
-    @property
-    def headings_deg(self) -> np.ndarray:
-        """(n_heading,) wave headings β, deg (180 head seas)."""
-        return self._grid.headings_deg.copy()
-
-    @property
-    def wavelength_ratios(self) -> np.ndarray:
-        """(n_wavelength,) λ/L."""
-        return self._grid.wavelength_ratios.copy()
-
-    @property
-    def omega(self) -> np.ndarray:
-        """(n_wavelength,) wave frequency ω0, rad/s (= the encounter frequency at Fn = 0)."""
-        return self._grid.omega.copy()
-
-    @property
-    def omega_e(self) -> np.ndarray:
-        """Encounter frequency on the grid, rad/s (ω0 at zero speed)."""
-        return self._grid.omega_e.copy()
-
-    @property
-    def speed(self) -> np.ndarray:
-        """(1,) ship speed, m/s: 0."""
-        return self._grid.froude * math.sqrt(self.g * self.L)
-
-    @property
-    def notes(self) -> list:
-        """What the run assumed (mesh, lid, zero speed, cache)."""
-        return list(self._notes)
-
-    @property
-    def failures(self) -> list:
-        """(index tuple, reason) for every condition left NaN; empty when all solved."""
-        return list(self._failures)
-
-    @property
-    def failed(self) -> np.ndarray:
-        """Bool on the grid: the conditions left NaN."""
-        return self._a["failed"].copy()
+    # --- the grid: GridViews (engine/results.py), as StripResult ------------------------------
 
     # --- coefficients, forces and motions (StripResult's names) -------------------------------
     @staticmethod

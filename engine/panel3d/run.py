@@ -11,6 +11,7 @@ written whole, once, after the last frequency (cache.py). Stages: :func:`plan` â
 
 from __future__ import annotations
 
+import functools
 import queue as queue_mod
 import subprocess
 import sys
@@ -50,8 +51,12 @@ class Plan3D:
     notes: tuple
 
 
+@functools.lru_cache(maxsize=1)
 def capytaine_version() -> str | None:
-    """Capytaine's version, or None when it is not installed (without importing it)."""
+    """Capytaine's version, or None when it is not installed (without importing it).
+
+    Read once per process (the package metadata costs ~2 ms, and the window asks at every 3D run's start
+    and end on its GUI thread); installing Capytaine takes effect at the next start."""
     from importlib import metadata
 
     try:

@@ -7,8 +7,9 @@ run first (so the 3D result has a strip result beside it), then the 3D run of th
 given mesh (default: the engine's default mesh), its cache in a fresh temporary folder each run, so every run
 solves. A 5 ms QTimer on the GUI thread (``gui.widgets.BlockMeter``) measures the longest gap between its
 ticks from the click until 0.5 s after the run has stopped (so the drawing of the third curve and the
-three-way table is counted). Target 100 ms. The GUI thread's own CPU time is not separated here: on a machine
-shared by many processes, read the figure with the load average printed beside it.
+three-way table is counted). Target 100 ms. Beside it the GUI thread's own CPU time (``time.thread_time``)
+within that longest gap: the rest of the gap is the wait for a core (or for the GIL) on a machine shared by
+many processes; read both with the load average printed beside them.
 """
 
 from __future__ import annotations
@@ -37,6 +38,20 @@ def main(argv=None):
     from seasheet.gui import bridge
     from seasheet.gui.main_window import MainWindow
     from seasheet.gui.widgets import BlockMeter
+
+    class CpuBlockMeter(BlockMeter):
+        """BlockMeter that also keeps the GUI thread's CPU time within its longest gap."""
+
+        def start(self):
+            self.cpu_ms, self._cpu = 0.0, time.thread_time()
+            super().start()
+
+        def _tick(self):
+            gap0, cpu = self.max_gap_ms, time.thread_time()
+            super()._tick()
+            if self.max_gap_ms > gap0:
+                self.cpu_ms = 1000.0 * (cpu - self._cpu)
+            self._cpu = cpu
 
     if not bridge.panel3d_available():
         raise SystemExit("Capytaine is not installed: pip install 'seasheet[3d]'")
@@ -69,10 +84,10 @@ def main(argv=None):
     loop.exec()
     if args.mesh:
         w.panel3d_spec = bridge.mesh_spec(n_length=args.mesh[0], n_girth=args.mesh[1], n_lid=args.mesh[2])
-    blocks, secs = [], []
+    blocks, cpus, secs = [], [], []
     for _ in range(args.runs):
         w.panel3d_cache_dir = tempfile.mkdtemp()
-        meter = BlockMeter(5)
+        meter = CpuBlockMeter(5)
         meter.start()
         t0 = time.perf_counter()
         loop = wait(w.panel3d_controller().stopped)
@@ -81,6 +96,7 @@ def main(argv=None):
         secs.append(time.perf_counter() - t0)
         settle(500)
         blocks.append(meter.stop())
+        cpus.append(meter.cpu_ms)
         assert w.panel3d is not None, "the 3D run did not finish"
     with open("/proc/loadavg") as f:
         load = f.read().split()[:3]
@@ -89,6 +105,8 @@ def main(argv=None):
     print("|---|---|---|---|---|")
     print(f"| longest GUI block during a 3D run (ms) | {statistics.median(blocks):.0f} | {max(blocks):.0f} | "
           f"{len(blocks)} | 100 |")
+    print(f"| GUI thread's CPU time in that block (ms) | {statistics.median(cpus):.0f} | {max(cpus):.0f} | "
+          f"{len(cpus)} | |")
     print(f"| 3D run, click to curves (s) | {statistics.median(secs):.1f} | {max(secs):.1f} | {len(secs)} | |")
     w.shutdown_workers()
     w.close()

@@ -34,7 +34,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..gc_freeze import first_load
 from .green import exp_e1
 
 
@@ -216,11 +215,8 @@ def use_parallel():
     import os
 
     import numba
-    from numba.np.ufunc import parallel as _par
 
-    # numba.get_num_threads() launches the thread pool (whose threads then live until exit): ask it only
-    # once the pool is running (numba.set_num_threads launches it too); before that the configured count
-    if (numba.get_num_threads() if _par._is_initialized else numba.config.NUMBA_NUM_THREADS) < 2:
+    if numba.get_num_threads() < 2:
         return False
     try:
         return os.getloadavg()[0] < (os.cpu_count() or 1) - 0.5
@@ -275,10 +271,8 @@ def assemble_fused(K, prep):
     out = [np.empty((nk, ns, P, N), complex) for _ in range(4)]
     rep, ptr, targets = prep.groups
     kernel = _assemble_parallel if use_parallel() else _assemble_serial
-    # the first call loads the kernel: numba's objects from it live until exit (gc_freeze.py)
-    with first_load("bem2d.assembly", kernel):
-        kernel(np.ascontiguousarray(K, dtype=float), prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.c, prep.s,
-               prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"], N,
-               rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
+    kernel(np.ascontiguousarray(K, dtype=float), prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.c, prep.s,
+              prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"], N,
+              rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
     Ss, Ds, Sa, Da = out
     return {"sym": (Ss, Ds), "anti": (Sa, Da)}

@@ -21,7 +21,6 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import Problems
-from ..gc_freeze import first_load
 from .inputs import KochinInputs
 from .simpson import SMALL_KH, Panels
 
@@ -151,10 +150,7 @@ def _stacked_matmul(a, b):
         return np.einsum("nij,njk->nik", a, b)
     a = np.ascontiguousarray(a, dtype=complex)
     b = np.ascontiguousarray(b, dtype=complex)
-    out = np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex)
-    with first_load("farfield.matmul", stacked_matmul):  # the first call loads the kernel (gc_freeze.py)
-        stacked_matmul(a, b, out)
-    return out
+    return stacked_matmul(a, b, np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex))
 
 
 def _exp_grid(k, b):

@@ -55,6 +55,9 @@ from numba.core import types
 from numba.extending import intrinsic
 
 from ..errors import InputError
+from ..gc_exit import register as _register_exit_collect
+
+_register_exit_collect()  # numba's long-lived objects: a cheap exit (gc_exit.py)
 
 __all__ = ["exp_e1", "PARALLEL_MIN"]
 

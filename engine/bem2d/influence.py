@@ -139,19 +139,31 @@ if _HAVE_FUSED:
 if _HAVE_FUSED:
 
     @_nb.njit(cache=True, inline="always")
-    def _fcfs(K, Z, sg, taylor, small, asym):
-        """F_C, F_S of seed 001 (38)-(39) at one node: Z = Y + i|X|, sg = sgn X."""
+    def _fcfs(K, Z, sg, E, taylor, small, asym):
+        """F_C, F_S of seed 001 (38)-(39) at one node: Z = Y + i|X|, sg = sgn X, E = e^{−KZ} (given)."""
         u = -K * Z
         W = _point(u.real, u.imag, taylor, small, asym)
-        E = np.exp(u)
         fc = complex(W.real + np.pi * E.imag, -np.pi * E.real)  # Re W − iπE
         fs = sg * complex(W.imag - np.pi * E.real, -np.pi * E.imag)  # sgn X (Im W − πE)
         return fc, fs
 
     @_nb.njit(cache=True, inline="always")
-    def _assemble_item(kk, K, Zs, sgs, Zm, sgm, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr, targets,
-                       Ss, Ds, Sa, Da, taylor, small, asym):
-        """One (frequency, section group) of the assembly; see _assemble_parallel for the shapes."""
+    def _e_of(a, b, sg):
+        """e^{−KZ} from its separable factors (see _assemble_item): a·b for X ≥ 0, its conjugate for X < 0."""
+        v = a * b
+        return v if sg >= 0.0 else complex(v.real, -v.imag)
+
+    @_nb.njit(cache=True, inline="always")
+    def _assemble_item(kk, K, Zs, sgs, Zm, sgm, Pf, yn, zn, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr,
+                       targets, Ss, Ds, Sa, Da, taylor, small, asym):
+        """One (frequency, section group) of the assembly; see _assemble_parallel for the shapes.
+
+        e^{−KZ} = e^{−K(z + ζ)} e^{−iK|y − η|} separates into a field-point and a node factor,
+        a_p = e^{−K z_p − iK y_p} and b_j = e^{−K ζ_j + iK η_j}: it is a_p b_j at a starboard node with
+        y_p ≥ η_j (its conjugate when y_p < η_j) and a_p conj(b_j) at a mirrored node (−η_j), so the
+        P + N + 1 exponentials of a group replace 2P(N + 1). The product differs from e^{−KZ} by
+        rounding only (a few ulps; tests/test_bem2d_influence.py holds both paths to 1e-12).
+        """
         nu = rep.shape[0]
         P, N1 = Zs.shape[1], Zs.shape[2]
         N = N1 - 1
@@ -160,12 +172,23 @@ if _HAVE_FUSED:
         t0, t1 = ptr[kk - k * nu], ptr[kk - k * nu + 1]
         Kk = K[k]
         inv = 2.0 / Kk
+        a = np.empty(P, np.complex128)
         for p in range(P):
-            fcs0, fss0 = _fcfs(Kk, Zs[i, p, 0], sgs[i, p, 0], taylor, small, asym)
-            fcm0, fsm0 = _fcfs(Kk, Zm[i, p, 0], sgm[i, p, 0], taylor, small, asym)
+            a[p] = np.exp(complex(-Kk * Pf[i, p].imag, -Kk * Pf[i, p].real))
+        b = np.empty(N1, np.complex128)
+        bc = np.empty(N1, np.complex128)
+        for j in range(N1):
+            b[j] = np.exp(complex(-Kk * zn[i, j], Kk * yn[i, j]))
+            bc[j] = complex(b[j].real, -b[j].imag)
+        for p in range(P):
+            ap = a[p]
+            fcs0, fss0 = _fcfs(Kk, Zs[i, p, 0], sgs[i, p, 0], _e_of(ap, b[0], sgs[i, p, 0]), taylor, small, asym)
+            fcm0, fsm0 = _fcfs(Kk, Zm[i, p, 0], sgm[i, p, 0], _e_of(ap, bc[0], sgm[i, p, 0]), taylor, small, asym)
             for j in range(N):
-                fcs1, fss1 = _fcfs(Kk, Zs[i, p, j + 1], sgs[i, p, j + 1], taylor, small, asym)
-                fcm1, fsm1 = _fcfs(Kk, Zm[i, p, j + 1], sgm[i, p, j + 1], taylor, small, asym)
+                fcs1, fss1 = _fcfs(Kk, Zs[i, p, j + 1], sgs[i, p, j + 1], _e_of(ap, b[j + 1], sgs[i, p, j + 1]),
+                                   taylor, small, asym)
+                fcm1, fsm1 = _fcfs(Kk, Zm[i, p, j + 1], sgm[i, p, j + 1], _e_of(ap, bc[j + 1], sgm[i, p, j + 1]),
+                                   taylor, small, asym)
                 cj, sj = c[i, j], s[i, j]
                 sws = inv * (sj * (fcs1 - fcs0) - cj * (fss1 - fss0) + L0s[i, p, j])
                 swm = inv * (sj * (fcm1 - fcm0) + cj * (fsm1 - fsm0) + L0m[i, p, j])
@@ -187,22 +210,23 @@ if _HAVE_FUSED:
                 fcs0, fss0, fcm0, fsm0 = fcs1, fss1, fcm1, fsm1
 
     @_nb.njit(cache=True, nogil=True, parallel=True)
-    def _assemble_parallel(K, Zs, sgs, Zm, sgm, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr, targets,
-                           Ss, Ds, Sa, Da, taylor, small, asym):
-        # K: (nk,); Zs, sgs, Zm, sgm: (ns, P, N+1); c, s: (ns, N); L0s, L0m, SR*, DR*: (ns, P, N)
+    def _assemble_parallel(K, Zs, sgs, Zm, sgm, Pf, yn, zn, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr,
+                           targets, Ss, Ds, Sa, Da, taylor, small, asym):
+        # K: (nk,); Zs, sgs, Zm, sgm: (ns, P, N+1); Pf: (ns, P) complex field points y + iz; yn, zn: (ns, N+1)
+        # nodes; c, s: (ns, N); L0s, L0m, SR*, DR*: (ns, P, N)
         # rep: (nu,) one section of each group of identical sections; targets[ptr[u]:ptr[u+1]]: its members
         # out Ss, Ds, Sa, Da: (nk, ns, P, N) complex (sym / anti S and D, with π on the first nreg diagonals)
         for kk in _nb.prange(K.shape[0] * rep.shape[0]):
-            _assemble_item(kk, K, Zs, sgs, Zm, sgm, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr, targets,
-                           Ss, Ds, Sa, Da, taylor, small, asym)
+            _assemble_item(kk, K, Zs, sgs, Zm, sgm, Pf, yn, zn, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr,
+                           targets, Ss, Ds, Sa, Da, taylor, small, asym)
 
     @_nb.njit(cache=True, nogil=True)
-    def _assemble_serial(K, Zs, sgs, Zm, sgm, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr, targets,
-                         Ss, Ds, Sa, Da, taylor, small, asym):
+    def _assemble_serial(K, Zs, sgs, Zm, sgm, Pf, yn, zn, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr,
+                         targets, Ss, Ds, Sa, Da, taylor, small, asym):
         # the same as _assemble_parallel on the calling thread
         for kk in range(K.shape[0] * rep.shape[0]):
-            _assemble_item(kk, K, Zs, sgs, Zm, sgm, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr, targets,
-                           Ss, Ds, Sa, Da, taylor, small, asym)
+            _assemble_item(kk, K, Zs, sgs, Zm, sgm, Pf, yn, zn, c, s, L0s, L0m, SRs, DRs, SRa, DRa, nreg, rep, ptr,
+                           targets, Ss, Ds, Sa, Da, taylor, small, asym)
 
 
 def use_parallel():
@@ -271,8 +295,8 @@ def assemble_fused(K, prep):
     out = [np.empty((nk, ns, P, N), complex) for _ in range(4)]
     rep, ptr, targets = prep.groups
     kernel = _assemble_parallel if use_parallel() else _assemble_serial
-    kernel(np.ascontiguousarray(K, dtype=float), prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.c, prep.s,
-              prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"], N,
-              rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
+    kernel(np.ascontiguousarray(K, dtype=float), prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.Pf, prep.yn, prep.zn,
+           prep.c, prep.s, prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"], N,
+           rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
     Ss, Ds, Sa, Da = out
     return {"sym": (Ss, Ds), "anti": (Sa, Da)}

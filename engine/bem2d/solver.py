@@ -129,6 +129,8 @@ class _Prepared:
         frac = (np.arange(n_fs) + 0.5) / max(n_fs, 1)
         P = np.concatenate([ym + 1j * zm, b[:, None] * frac[None, :] + 0j], axis=1)
         self.P = P
+        self.Pf = np.ascontiguousarray(P)  # the fused assembly's separable e^{−KZ} (influence._assemble_item)
+        self.yn, self.zn = np.ascontiguousarray(y, dtype=float), np.ascontiguousarray(z, dtype=float)
         a_s, b_s = w[:, :-1], w[:, 1:]
         a_m, b_m = wm[:, 1:], wm[:, :-1]  # mirrored panel, travelled so that its normal points out
         I1, J1 = rankine_segment(P, a_s, b_s)
@@ -174,7 +176,7 @@ class _Prepared:
         N = self.N
         other.M = 0
         other.P = self.P[:, :N]
-        for name in ("Zs", "sgs", "Zm", "sgm", "L0s", "L0m"):
+        for name in ("Zs", "sgs", "Zm", "sgm", "L0s", "L0m", "Pf"):
             setattr(other, name, np.ascontiguousarray(getattr(self, name)[:, :N]))
         other.SR = {k: np.ascontiguousarray(v[:, :N]) for k, v in self.SR.items()}
         other.DR = {k: np.ascontiguousarray(v[:, :N]) for k, v in self.DR.items()}

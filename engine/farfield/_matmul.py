@@ -10,6 +10,10 @@ from __future__ import annotations
 
 import numba as nb
 
+from ..gc_exit import register as _register_exit_collect
+
+_register_exit_collect()  # numba's long-lived objects: a cheap exit (gc_exit.py)
+
 
 @nb.njit(cache=True, nogil=True)
 def stacked_matmul(a, b, out):

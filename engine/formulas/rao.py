@@ -10,6 +10,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from ..gc_exit import register as _register_exit_collect
+
+_register_exit_collect()  # numba's long-lived objects: a cheap exit (gc_exit.py)
+
 
 @njit(cache=True)
 def _solve2(w, mass, inertia, A33, A55, B33, B55, A35, B35, C33, C35, C53, C55, E3, E5, x3, x5):  # pragma: no cover

@@ -160,6 +160,10 @@ def _run_parser(sub) -> None:
     m.add_argument("--sections", type=int, metavar="N", help="number of section intervals along the length "
                    "(even; default: the hull's, 60 for the modified Wigley)")
     m.add_argument("--panels", type=int, metavar="N", help="panels per half section (default: the project's, else 30)")
+    m.add_argument("--frequency-grid", type=int, metavar="N", help="solve the 2D sections at N encounter frequencies "
+                   "and interpolate (0: at every one, the direct solution; default 0, or 48 with a seaway option, "
+                   "where dense wavelength lists pay; a run with at most N frequencies is solved directly; "
+                   "docs/strip.md, Frequency grid)")
     m.add_argument("--roll-damping", metavar="MODEL", help="viscous roll damping: 'ikeda' (the default here), "
                    "'simplified', 'none', or a fraction of critical (a number); docs/roll.md")
     m.add_argument("--roll-amplitude", type=float, metavar="DEG", help="roll amplitude the viscous damping is "

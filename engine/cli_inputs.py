@@ -204,11 +204,17 @@ def _conditions_unnamed(args, project_cond):
     return engine.Conditions(froude=froude, headings_deg=headings, wavelength_ratios=np.round(wl, 12))
 
 
+SEAWAY_FREQUENCY_GRID = 48
+"""``seasheet run``'s frequency grid when a seaway option is given and neither --frequency-grid nor a project sets
+one: the study's default (engine/study/spec.py STUDY_FREQUENCY_GRID, within 4.4e-4 of each quantity's peak)."""
+
+
 def _options(args, project_opts):
     import dataclasses
 
     from seasheet import engine
     from seasheet.engine.roll.options import USER_DEFAULT
+    from seasheet.engine.seaway.cli import requested as seaway_requested
 
     opts = project_opts or engine.StripOptions()
     changes = {}
@@ -231,7 +237,13 @@ def _options(args, project_opts):
         changes["roll_amplitude_deg"] = args.roll_amplitude
     if args.wave_amplitude is not None:
         changes["wave_amplitude_m"] = args.wave_amplitude
-    with _as_options(args, {"n_panels": ("--panels", "panels"), "roll_damping_ratio": ("--roll-damping", "roll_damping"),
+    grid = getattr(args, "frequency_grid", None)
+    if grid is not None:
+        changes["frequency_grid"] = grid
+    elif seaway_requested(args) and opts.frequency_grid == 0 and project_opts is None:
+        changes["frequency_grid"] = SEAWAY_FREQUENCY_GRID  # a seaway's dense wavelength lists (issue 14)
+    with _as_options(args, {"n_panels": ("--panels", "panels"), "frequency_grid": ("--frequency-grid", "frequency_grid"),
+                            "roll_damping_ratio": ("--roll-damping", "roll_damping"),
                             "roll_damping": ("--roll-damping", "roll_damping"),
                             "roll_amplitude_deg": ("--roll-amplitude", "roll_amplitude"),
                             "wave_amplitude_m": ("--wave-amplitude", "wave_amplitude")}):

@@ -372,3 +372,25 @@ def test_waterplane_switch_reaches_the_formulas_and_the_report(capsys, tmp_path)
     with pytest.raises(SystemExit) as ex:
         cli.main(["run", "--example", "box", "--method", "formulas", "--waterplane", "ellipse"])
     assert ex.value.code == 2 and "--waterplane: invalid choice: 'ellipse'" in capsys.readouterr().err
+
+
+# ---------------------------------------------------------------- issue 14: the frequency grid on the command line
+
+def test_frequency_grid_option_and_the_seaway_default(capsys):
+    # --frequency-grid N is StripOptions.frequency_grid; with a seaway option and no project the default is 48
+    # (engine/cli_inputs.py SEAWAY_FREQUENCY_GRID), otherwise the engine's 0 (direct)
+    from seasheet.engine import cli_inputs
+
+    def opts(*argv):
+        args = cli._parser().parse_args(["run", "--example", "box", *argv])
+        return cli_inputs._options(args, None)
+
+    assert opts().frequency_grid == 0
+    assert opts("--frequency-grid", "32").frequency_grid == 32
+    assert opts("--sea-state", "3", "10").frequency_grid == cli_inputs.SEAWAY_FREQUENCY_GRID == 48
+    assert opts("--sea-state", "3", "10", "--frequency-grid", "0").frequency_grid == 0
+    project = engine.StripOptions(n_panels=12)  # a project's own options are kept
+    args = cli._parser().parse_args(["run", "--example", "box", "--scatter", "example"])
+    assert cli_inputs._options(args, project).frequency_grid == 0
+    code, _, err = _run(capsys, "run", "--example", "box", "--frequency-grid", "5", "-q")
+    assert code == cli.EXIT_INPUT and "--frequency-grid" in err and "8 to 2000" in err

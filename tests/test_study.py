@@ -273,3 +273,40 @@ def test_lcb_over_l_sets_lcb_and_a_level_trim():
         lcb = h.hydrostatics().lcb
         assert lcb / h.particulars.L == pytest.approx(v.get("LCB/L"), rel=1e-6)  # the synthesis puts LCB at the LCF
         assert h.particulars.LCG == pytest.approx(lcb, rel=1e-6)
+
+
+def test_a_study_uses_the_frequency_grid_where_its_grid_is_dense():
+    # issue 14 item 4: studies solve the 2D sections at STUDY_FREQUENCY_GRID wavenumbers unless told otherwise;
+    # a run with at most that many distinct encounter frequencies is solved directly (engine/bem2d/grid.py)
+    import dataclasses
+
+    from seasheet.engine.study.spec import STUDY_FREQUENCY_GRID
+
+    default = {f.name: f for f in dataclasses.fields(engine.StudySpec)}["strip_options"].default_factory()
+    assert default.frequency_grid == STUDY_FREQUENCY_GRID == 48
+    assert spec_of({"Cb": [0.62]}).strip_options.frequency_grid == STUDY_FREQUENCY_GRID  # a dict's missing field
+    direct_spec = engine.StudySpec(variants={"kind": "table", "parameters": {"Cb": [0.62]}}, base=BASE,
+                                   conditions=CONDITIONS, strip_options={"n_panels": 8, "frequency_grid": 0},
+                                   outputs=OUTPUTS)
+    assert direct_spec.strip_options.frequency_grid == 0
+    # dense: 2 speeds × 2 headings × 30 wavelengths = 120 distinct encounter frequencies > 48
+    dense = {"froude": [0.1, 0.2], "headings_deg": [180.0, 120.0],
+             "wavelength_ratios": list(np.round(np.geomspace(0.4, 2.5, 30), 4))}
+    outs = {"coefficients": {"wavelength_ratios": [1.0], "names": ["B33", "X5"]}}
+    spec = engine.StudySpec(variants={"kind": "table", "parameters": {"Cb": [0.62]}}, base=BASE, conditions=dense,
+                            strip_options=OPTIONS, outputs=outs)
+    r = run_study(spec, InProcess())
+    assert r.status == ["ok"]
+    P = engine.Particulars(L=100.0, B=15.0, d=6.0, Cb=0.62, Cw=0.75, KG=6.0)
+    hull = engine.hull_from_particulars(P, n_sections=20)
+    cond = engine.Conditions(**{**dense, "wavelength_ratios": spec.wavelength_ratios})
+    k = list(cond.wavelength_ratios).index(1.0)
+    grid = engine.solve_strip(hull, cond, engine.StripOptions(n_panels=8, frequency_grid=48))
+    direct = engine.solve_strip(hull, cond, engine.StripOptions(n_panels=8))
+    assert any("frequency_grid=48" in n for n in grid.notes)
+    assert same(r.values("B33")[0, 1, ..., 0], grid.damping[..., k, 2, 2])
+    assert same(r.values("X5")[0, 1, ..., 0], np.abs(grid.rao("exact")[..., k, 4]))
+    # and it is the grid, not the direct solution: close to it (docs/strip.md's table), not equal
+    b_dir = direct.damping[..., k, 2, 2]
+    assert not same(r.values("B33")[0, 1, ..., 0], b_dir)
+    assert np.max(np.abs(r.values("B33")[0, 1, ..., 0] - b_dir)) < 1e-3 * np.max(np.abs(direct.damping[..., 2, 2]))

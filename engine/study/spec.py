@@ -237,6 +237,13 @@ def _particulars(d: dict):
     return Particulars(**{k: (math.nan if v is None else v) for k, v in d.items()})
 
 
+STUDY_FREQUENCY_GRID = 48
+"""A study's default ``StripOptions.frequency_grid`` (issue 14: the grid mode where dense grids pay). At 48 the
+grid mode's largest deviation from the direct solution, relative to each quantity's peak over the modified Wigley
+and S-175 sweeps of docs/strip.md ("Frequency grid"), is 8.7e-5 for the RAOs, 5.2e-5 for the added resistance,
+3.4e-4 for the exciting forces and 4.4e-4 for the damping."""
+
+
 @dataclass(frozen=True)
 class StudySpec:
     """A design-space study: variants × conditions, formula and strip side by side (docs/study.md).
@@ -254,7 +261,11 @@ class StudySpec:
     outputs : tuple of output records, or dict
         What is kept per variant (engine/study/outputs.py: 'coefficients', 'rao_peaks', 'seastate').
     strip_options : engine.StripOptions or dict
-        The strip run's numerical options.
+        The strip run's numerical options. The default, and a dict's missing fields, are engine.StripOptions'
+        defaults except ``frequency_grid=STUDY_FREQUENCY_GRID`` (48): a study's dense grids solve the 2D
+        sections at 48 wavenumbers and interpolate (within 5e-4 of each quantity's peak, docs/strip.md,
+        "Frequency grid"); a run with at most 48 distinct encounter frequencies is solved directly, and
+        ``{"frequency_grid": 0}`` asks for the direct solution everywhere.
     name : str
         The study's name, as reports show it.
 
@@ -278,7 +289,7 @@ class StudySpec:
     conditions: Conditions = field(default_factory=Conditions)
     methods: tuple = METHODS
     outputs: tuple = None
-    strip_options: StripOptions = field(default_factory=StripOptions)
+    strip_options: StripOptions = field(default_factory=lambda: StripOptions(frequency_grid=STUDY_FREQUENCY_GRID))
     name: str = "study"
 
     def __post_init__(self):
@@ -299,7 +310,7 @@ class StudySpec:
             v = getattr(self, key)
             if isinstance(v, dict):
                 try:
-                    conv[key] = kind(**v)
+                    conv[key] = kind(**({"frequency_grid": STUDY_FREQUENCY_GRID, **v} if key == "strip_options" else v))
                 except InputError as exc:
                     for pr in exc.problems:
                         p.add(f"{key}.{pr.field}", pr.value, pr.allowed)

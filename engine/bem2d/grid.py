@@ -57,12 +57,47 @@ def lagrange_weights(grid, K):
 
 
 def interpolate(ops, grid, K):
-    """T(K) per symmetry class from the grid operators: {key: (m, ns, N, N)} for K (m,)."""
+    """T(K) per symmetry class from the grid operators: {key: (m, ns, N, N)} for K (m,).
+
+    One compiled pass per class, Σ_q w_q T(K_{idx_q}) summed in the order q = 0..3 for each element (the
+    same sums, in the same order, as numpy's ``w0·T0 + w1·T1 + w2·T2 + w3·T3``, without its four gathered
+    copies and temporaries, which made this the grid mode's costliest step; benchmarks/profile.md).
+    """
     idx, w = lagrange_weights(grid, K)
+    idx = np.ascontiguousarray(idx, dtype=np.int64)
+    w = np.ascontiguousarray(w, dtype=float)
     out = {}
     for key, T in ops.items():  # T: (n, ns, N, N)
-        acc = w[:, 0, None, None, None] * T[idx[:, 0]]
-        for q in range(1, 4):
-            acc += w[:, q, None, None, None] * T[idx[:, q]]
+        T = np.ascontiguousarray(T, dtype=complex)
+        acc = np.empty((idx.shape[0],) + T.shape[1:], dtype=complex)
+        _kernel()(T, idx, w, acc)
         out[key] = acc
     return out
+
+
+_KERNEL = []
+
+
+def _kernel():
+    """The compiled interpolation loop (numba, cache=True), built on first use."""
+    if not _KERNEL:
+        import numba as nb
+
+        @nb.njit(cache=True, nogil=True)
+        def weighted_sum(T, idx, w, out):  # pragma: no cover - compiled
+            # T (n, ns, P, Q) complex; idx, w (m, 4); out (m, ns, P, Q): out[a] = Σ_q w[a, q] T[idx[a, q]]
+            m = idx.shape[0]
+            ns, P, Q = T.shape[1], T.shape[2], T.shape[3]
+            for a in range(m):
+                i0, i1, i2, i3 = idx[a, 0], idx[a, 1], idx[a, 2], idx[a, 3]
+                w0, w1, w2, w3 = w[a, 0], w[a, 1], w[a, 2], w[a, 3]
+                for s in range(ns):
+                    for i in range(P):
+                        for j in range(Q):
+                            t0, t1, t2, t3 = T[i0, s, i, j], T[i1, s, i, j], T[i2, s, i, j], T[i3, s, i, j]
+                            re = w0 * t0.real + w1 * t1.real + w2 * t2.real + w3 * t3.real
+                            im = w0 * t0.imag + w1 * t1.imag + w2 * t2.imag + w3 * t3.imag
+                            out[a, s, i, j] = complex(re, im)
+
+        _KERNEL.append(weighted_sum)
+    return _KERNEL[0]

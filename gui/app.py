@@ -21,6 +21,9 @@ def run_gui(argv=None) -> int:
     app = QApplication.instance() or QApplication([sys.argv[0]] + argv)
     app.setApplicationName("SeaSheet")
     app.setOrganizationName("SeaSheet")
+    from .main_thread_gc import install
+
+    install(app)  # cyclic garbage collected on this thread only (main_thread_gc.py)
     win = make_window()
     projects = [a for a in argv if not a.startswith("-")]
     if projects:

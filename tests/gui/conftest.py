@@ -1,5 +1,7 @@
 """GUI test fixtures: a window with settings in a temporary folder and every dialog bypassed."""
 
+import gc
+
 import pytest
 
 pytest.importorskip("PySide6")
@@ -9,6 +11,20 @@ from PySide6.QtCore import QSettings  # noqa: E402
 
 SMALL = {"froude": "0.15", "headings_deg": "135", "wavelength_ratios": "0.5, 1.0, 1.5"}
 """A small strip case: 3 wavelengths (so runs take about a second)."""
+
+
+@pytest.fixture(autouse=True)
+def collect_on_the_gui_thread():
+    """As the application does (gui/main_thread_gc.py): no automatic collection while a test's windows and
+    workers run, so a worker thread never collects (and destroys) Qt objects; everything left is collected
+    here, on the GUI thread, after the windows are shut down and closed (this fixture's teardown runs last)."""
+    gc.collect()
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.collect()
+        gc.enable()
 
 
 @pytest.fixture

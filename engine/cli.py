@@ -67,8 +67,9 @@ examples:
                --method strip --froude 0 --headings 180 135 90 --wamit out/hull --orcaflex out/hull.yml
 
 seed 000 is Matsui, Shinomoto & Sugimoto's simplified formulas (the formula side); seed 001 is
-Kashiwagi's Improved New Strip Method (the strip side). The first strip run compiles the solver
-(about 20 s, said on stderr); later runs load it from numba's cache.
+Kashiwagi's Improved New Strip Method (the strip side). Its kernels are compiled at install; where
+they could not be (no C compiler), the first strip run compiles numba's instead (about 20 s, said on
+stderr) and later runs load them from numba's cache.
 """
 
 

@@ -12,10 +12,12 @@ import math
 import warnings
 
 import numpy as np
-import scipy.linalg  # noqa: F401  loaded with the window: a first strip run's compiled solver imports it (numba)
 
 from seasheet import engine
-from seasheet.engine import comparison, inputs, pipeline, variables
+from seasheet.engine import comparison, inputs, native, pipeline, variables
+
+if not native.available():  # numba's kernels: their first load imports scipy.linalg; with the window, not in a run
+    import scipy.linalg  # noqa: F401
 
 
 def available(name: str) -> bool:

@@ -318,12 +318,15 @@ def test_solver_cache_cold_reads_numba_cache(tmp_path):
     engine.solve_strip(engine.example_hull("box").with_sections(4), engine.Conditions(0.0, 180.0, 1.0),
                        engine.StripOptions(n_panels=6))
     assert influence.solver_cache_cold() is False
-    # a process whose numba cache is an empty folder has nothing to load: cold
-    env = dict(__import__("os").environ, NUMBA_CACHE_DIR=str(tmp_path))
-    out = subprocess.run([sys.executable, "-c", "from seasheet.engine.bem2d import influence; "
-                          "print(influence.solver_cache_cold())"], env=env, capture_output=True, text=True,
-                         check=True).stdout
-    assert out.strip() == "True"
+    # a process running numba's kernels (engine/native.py) whose numba cache is an empty folder has nothing
+    # to load: cold; with the kernels compiled at install (engine/_native.c) there is never a compile
+    from seasheet.engine import native
+
+    code = "from seasheet.engine.bem2d import influence; print(influence.solver_cache_cold())"
+    for kernels, cold in (("numba", "True"), ("", "False" if native.available() else "True")):
+        env = dict(__import__("os").environ, NUMBA_CACHE_DIR=str(tmp_path), SEASHEET_KERNELS=kernels)
+        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True).stdout
+        assert out.strip() == cold, kernels
 
 
 def test_reversed_hull_warns_on_stderr(capsys):

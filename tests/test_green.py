@@ -274,13 +274,15 @@ def test_parallel_and_serial_agree_and_threads_are_safe():
 
 
 def test_scalar_routine_for_compiled_callers_matches():
-    """The fused influence assembly calls green._point inside its own numba code: same values."""
+    """The numba fused assembly calls green_numba._point inside its own numba code: same values."""
     import numba
+
+    from seasheet.engine.bem2d import green_numba
 
     @numba.njit
     def loop(u, out, taylor, small, asym):
         for i in range(u.size):
-            out[i] = green._point(u[i].real, u[i].imag, taylor, small, asym)
+            out[i] = green_numba._point(u[i].real, u[i].imag, taylor, small, asym)
 
     rng = np.random.default_rng(3)
     u = 10 ** rng.uniform(-7, 3, 4000) * np.exp(1j * rng.uniform(-np.pi, np.pi, 4000))

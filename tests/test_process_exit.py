@@ -1,4 +1,5 @@
-"""The exit handler of engine/gc_exit.py (issue 14): registered by the modules that import numba; at exit it
+"""The exit handler of engine/gc_exit.py (issue 14): registered by the modules that import numba (the kernels
+used without engine/_native.c, or where it is asked for: engine/native.py); at exit it
 collects the garbage cycles first (their finalisers still run) and then freezes the survivors. Checked in
 fresh interpreters; the exit time itself is measured in benchmarks/profile.md ("Exit")."""
 
@@ -11,7 +12,7 @@ _RUN = """
 import gc
 from seasheet.engine import gc_exit
 before = gc_exit._registered
-from seasheet.engine.bem2d import green  # imports numba
+from seasheet.engine.bem2d import green_numba  # imports numba
 class Cycle:
     def __del__(self):
         print("finalised", flush=True)

@@ -1,9 +1,12 @@
-"""Start-up cost (issue 14): building an analytic hull loads neither scipy nor numba; the strip run loads
-numba (the compiled solver) but still no scipy of the engine's own. Checked in a fresh interpreter, since
+"""Start-up cost (issue 14): building an analytic hull loads neither scipy nor numba; a strip run with its
+steady forces loads no scipy of the engine's own, and numba only when the kernels compiled at install
+(engine/_native.c) are not there or numba's are asked for (SEASHEET_KERNELS=numba, engine/native.py); with
+them, not even scipy.linalg (which numba imports for its BLAS check). Checked in fresh interpreters, since
 this test process has imported both long ago. (Speed itself lives in benchmarks/profile.md.)"""
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -25,13 +28,15 @@ r = engine.solve_strip(h, engine.Conditions(froude=0.1, headings_deg=180.0, wave
 r.added_resistance()
 # numba itself imports scipy.linalg (its BLAS check in numba.np.arraymath); the engine's own uses are
 # scipy.fft, scipy.optimize, scipy.special and scipy.interpolate
-print(sorted(m for m in ("scipy.fft", "scipy.optimize", "scipy.special", "scipy.interpolate", "numba")
+print(sorted(m for m in ("scipy.fft", "scipy.optimize", "scipy.special", "scipy.interpolate", "numba", "scipy.linalg")
              if m in sys.modules))
 """
 
 
-def _fresh(code):
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=600)
+def _fresh(code, kernels=""):
+    env = dict(os.environ, SEASHEET_KERNELS=kernels)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=600,
+                         env=env)
     return out.stdout.strip().splitlines()[-1]
 
 
@@ -39,5 +44,8 @@ def test_building_an_analytic_hull_loads_neither_scipy_nor_numba():
     assert _fresh(_HULL) == "[]"
 
 
-def test_a_strip_run_with_its_steady_forces_loads_numba_but_no_scipy_module_of_the_engine():
-    assert _fresh(_RUN) == "['numba']"
+def test_a_strip_run_with_its_steady_forces_loads_no_scipy_module_of_the_engine():
+    from seasheet.engine import native
+
+    assert _fresh(_RUN) == ("[]" if native.available() else "['numba', 'scipy.linalg']")
+    assert _fresh(_RUN, kernels="numba") == "['numba', 'scipy.linalg']"

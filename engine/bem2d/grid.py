@@ -66,11 +66,18 @@ def interpolate(ops, grid, K):
     idx, w = lagrange_weights(grid, K)
     idx = np.ascontiguousarray(idx, dtype=np.int64)
     w = np.ascontiguousarray(w, dtype=float)
+    from .. import native
+
+    so = native.lib()
     out = {}
     for key, T in ops.items():  # T: (n, ns, N, N)
         T = np.ascontiguousarray(T, dtype=complex)
         acc = np.empty((idx.shape[0],) + T.shape[1:], dtype=complex)
-        _kernel()(T, idx, w, acc)
+        if so is not None:  # engine/_native.c: the same loop
+            so.seasheet_weighted_sum(native.ptr(T), native.ptr(idx), native.ptr(w), native.ptr(acc), idx.shape[0],
+                                     int(np.prod(T.shape[1:])))
+        else:
+            _kernel()(T, idx, w, acc)
         out[key] = acc
     return out
 
@@ -79,9 +86,13 @@ _KERNEL = []
 
 
 def _kernel():
-    """The compiled interpolation loop (numba, cache=True), built on first use."""
+    """The compiled interpolation loop (numba, cache=True), built on first use (without engine/_native.c)."""
     if not _KERNEL:
         import numba as nb
+
+        from ..gc_exit import register
+
+        register()  # numba's long-lived objects: a cheap exit (gc_exit.py)
 
         @nb.njit(cache=True, nogil=True)
         def weighted_sum(T, idx, w, out):  # pragma: no cover - compiled

@@ -142,15 +142,23 @@ class KochinEvaluator:
 def _stacked_matmul(a, b):
     """a[i] @ b[i] for each i, not by BLAS: on the shared, oversubscribed machine multi-threaded OpenBLAS
     took 1-400 ms (median 380 ms) for a product einsum does in a steady 15 ms (benchmarks/farfield.md); the
-    compiled single-thread loop of engine.farfield._matmul does it in about a fifth of einsum's time
-    (benchmarks/profile.md), with einsum as the fallback where numba is not available."""
+    compiled single-thread loop (engine/_native.c, else engine.farfield._matmul's numba) does it in about a
+    fifth of einsum's time (benchmarks/profile.md), with einsum as the fallback where neither is there."""
+    from .. import native
+
+    a = np.ascontiguousarray(a, dtype=complex)
+    b = np.ascontiguousarray(b, dtype=complex)
+    out = np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex)
+    so = native.lib()
+    if so is not None:
+        so.seasheet_stacked_matmul(native.ptr(a), native.ptr(b), native.ptr(out), a.shape[0], a.shape[1], a.shape[2],
+                                   b.shape[2])
+        return out
     try:
         from ._matmul import stacked_matmul
     except ImportError:  # pragma: no cover - no numba: numpy's einsum loop
         return np.einsum("nij,njk->nik", a, b)
-    a = np.ascontiguousarray(a, dtype=complex)
-    b = np.ascontiguousarray(b, dtype=complex)
-    return stacked_matmul(a, b, np.empty((a.shape[0], a.shape[1], b.shape[2]), dtype=complex))
+    return stacked_matmul(a, b, out)
 
 
 def _exp_grid(k, b):

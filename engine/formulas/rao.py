@@ -8,26 +8,8 @@ B35 = B53 = −x_f B33 (M4), because seed 000 (4.9) puts the heave force's centr
 from __future__ import annotations
 
 import numpy as np
-from numba import njit
 
-from ..gc_exit import register as _register_exit_collect
-
-_register_exit_collect()  # numba's long-lived objects: a cheap exit (gc_exit.py)
-
-
-@njit(cache=True)
-def _solve2(w, mass, inertia, A33, A55, B33, B55, A35, B35, C33, C35, C53, C55, E3, E5, x3, x5):  # pragma: no cover
-    # all 1D of length n (flattened grid); one pass, no temporaries (benchmarks/formulas.md)
-    for i in range(w.size):
-        w2 = w[i] * w[i]
-        z33 = complex(C33 - w2 * (mass + A33[i]), w[i] * B33[i])
-        z55 = complex(C55 - w2 * (inertia + A55[i]), w[i] * B55[i])
-        r35 = complex(-w2 * A35[i], w[i] * B35[i])  # radiation coupling, symmetric (A53 = A35, B53 = B35)
-        z35 = C35 + r35
-        z53 = C53 + r35
-        det = z33 * z55 - z35 * z53
-        x3[i] = (E3[i] * z55 - z35 * E5[i]) / det
-        x5[i] = (z33 * E5[i] - z53 * E3[i]) / det
+from .. import native
 
 
 def heave_pitch_rao(omega_e, mass, inertia55, A33, A55, B33, B55, C33, C35, C53, C55, E3, E5, coupled=True,
@@ -47,6 +29,15 @@ def heave_pitch_rao(omega_e, mass, inertia55, A33, A55, B33, B55, C33, C35, C53,
     x5 = np.empty(flat[0].size, complex)
     c35, c53 = (float(C35), float(C53)) if coupled else (0.0, 0.0)
     a35, b35 = (flat[5], flat[6]) if coupled else (np.zeros_like(flat[5]), np.zeros_like(flat[6]))
-    _solve2(flat[0], float(mass), float(inertia55), flat[1], flat[2], flat[3], flat[4], a35, b35, float(C33),
+    args = (flat[0], float(mass), float(inertia55), flat[1], flat[2], flat[3], flat[4], a35, b35, float(C33),
             c35, c53, float(C55), flat[7], flat[8], x3, x5)
+    so = native.lib()
+    if so is not None:  # engine/_native.c: the same loop and arithmetic as _rao_numba._solve2
+        bad = so.seasheet_solve2(*(native.ptr(a) if isinstance(a, np.ndarray) else a for a in args), x3.size)
+        if bad >= 0:
+            raise ZeroDivisionError("complex division by zero")
+    else:
+        from ._rao_numba import _solve2
+
+        _solve2(*args)
     return x3.reshape(shape), x5.reshape(shape)

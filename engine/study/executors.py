@@ -43,22 +43,22 @@ def cpu_count() -> int:
 
 
 def single_threaded() -> None:
-    """A pool worker's start: its compiled kernels run on one thread (``numba.set_num_threads(1)``), since
+    """A pool worker's start: its compiled kernels run on one thread (engine.native.one_thread), since
     the pool's processes are the parallelism; two workers of two threads each on two cores would only
     contend (benchmarks/study.md)."""
-    import numba
+    from ..native import one_thread
 
-    numba.set_num_threads(1)
+    one_thread()
 
 
 def local_pool(workers: int | None = None, *, threads_per_worker: int | None = 1) -> ProcessPoolExecutor:
     """A process pool of ``workers`` processes (None: one per core), each running its kernels on
-    ``threads_per_worker`` threads (None: numba's default, every core)."""
+    ``threads_per_worker`` threads (None: the kernels' default, every core)."""
     n = cpu_count() if workers is None else workers
     if not (isinstance(n, int) and not isinstance(n, bool) and 1 <= n <= 1024):
         raise InputError.single("workers", workers, "a whole number of worker processes from 1 to 1024")
     if threads_per_worker not in (None, 1):
-        raise InputError.single("threads_per_worker", threads_per_worker, "1 or None (numba's default)")
+        raise InputError.single("threads_per_worker", threads_per_worker, "1 or None (the kernels' default)")
     method = "forkserver" if sys.platform.startswith("linux") else "spawn"
     return ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context(method),
                                initializer=single_threaded if threads_per_worker == 1 else None)

@@ -64,7 +64,7 @@ def iter_study(spec, executor=None, *, out=None, in_flight: int | None = None):
         pending = {}
         queue = list(reversed(todo))
         # a pool set its workers' kernel threads at their start; any other executor's worker threads (Dask's)
-        # set theirs in the call (numba's thread count is per thread): run_one.run_variant_one_thread
+        # set theirs in the call (the kernels' thread count is per thread): run_one.run_variant_one_thread
         own = isinstance(ex, (InProcess, ProcessPoolExecutor))
         try:
             while queue or pending:

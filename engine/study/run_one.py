@@ -140,11 +140,12 @@ def roomy_malloc() -> bool:
 
 def run_variant_one_thread(spec, variant) -> VariantResult:
     """:func:`run_variant` for an executor whose workers are threads of a process of their own (a Dask
-    worker): the calling thread's compiled kernels on one thread (``numba.set_num_threads`` holds per
-    thread, so no pool initializer can do it there, and the parallel kernels' threads would compete with
-    the other workers for the cores), and glibc's malloc keeps its freed memory (:func:`roomy_malloc`)."""
-    import numba
+    worker): the calling thread's compiled kernels on one thread (engine.native.one_thread, which holds per
+    thread as ``numba.set_num_threads`` does, so no pool initializer can do it there, and the parallel
+    kernels' threads would compete with the other workers for the cores), and glibc's malloc keeps its
+    freed memory (:func:`roomy_malloc`)."""
+    from ..native import one_thread
 
-    numba.set_num_threads(1)
+    one_thread()
     roomy_malloc()
     return run_variant(spec, variant)

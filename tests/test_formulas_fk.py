@@ -47,15 +47,17 @@ def exact_box_fk(LCG, k, beta, n=64):
     return complex(e3), complex(e5), complex(ends)
 
 
-def solve(p, c=COND):
+def solve(p, c=COND, **kw):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", engine.RangeWarning)
-        return engine.solve_formulas(p, c, rho=1025.0)
+        return engine.solve_formulas(p, c, rho=1025.0, **kw)
 
 
 @pytest.mark.parametrize("LCG", [0.0, 1.3])
 def test_box_fk_equals_exact_integration_to_round_off(LCG):
-    r = solve(box_particulars(LCG))
+    # the box's centre of buoyancy is at midship whatever LCG is (with LCG ≠ 0 it is not at rest), so
+    # lcb=0 tells the formula side where the Smith factor's depth deficit acts (docs/formulas.md (F14))
+    r = solve(box_particulars(LCG), lcb=0.0)
     scale3 = r.rho * r.g  # per ρgζ_a
     worst3 = worst5 = 0.0
     for ih, bdeg in enumerate(COND.headings_deg):

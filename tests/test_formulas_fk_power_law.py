@@ -69,9 +69,10 @@ def test_power_law_fk_equals_mpmath_pressure_quadrature(Cw, xfb, beta_deg, lam):
 def test_solve_formulas_power_law_fk_against_mpmath_on_a_grid():
     # the whole (speed, heading, wavelength) grid through solve_formulas: GM_L not given and KG unknown,
     # so GM_L = BM_L of (2.4) and the moment scale (F13) is 1 (to round-off)
+    # lcb at the LCF (LCG + x_f): the depth deficit where (F12) puts it, so (F14) adds nothing
     p = engine.Particulars(L=120.0, B=18.0, d=7.0, Cb=0.62, Cw=0.76, xf=-2.5, LCG=-1.0, kyy=30.0)
     heads, lams = [180.0, 135.0, 45.0], [0.4, 1.0, 2.5]
-    r = solve(p, engine.Conditions(froude=[0.0, 0.1], headings_deg=heads, wavelength_ratios=lams))
+    r = solve(p, engine.Conditions(froude=[0.0, 0.1], headings_deg=heads, wavelength_ratios=lams), lcb=-3.5)
     assert r.waterplane == "power-law"
     assert r.fk_moment_scale == pytest.approx(1.0, abs=1e-14)
     e3, e5 = (np.broadcast_to(r.nondim(q), r.shape) for q in ("E3FK", "E5FK"))  # seed 000's frame, at G
@@ -167,10 +168,11 @@ def _parity_hulls():
 HEADS = [180.0, 150.0, 135.0, 120.0]
 
 
-def quasi_static_errors(hull_or_p, lam=40.0):
+def quasi_static_errors(hull_or_p, lam=40.0, **kw):
     """max |X3 − 1| and max |X5/(kζ_a) − i cos β|/|cos β| over HEADS, Fn 0, extrapolation 'hold'."""
     L = (hull_or_p.particulars if hasattr(hull_or_p, "particulars") else hull_or_p).L
-    r = solve(hull_or_p, engine.Conditions(froude=0.0, headings_deg=HEADS, wavelength_ratios=lam), extrapolation="hold")
+    r = solve(hull_or_p, engine.Conditions(froude=0.0, headings_deg=HEADS, wavelength_ratios=lam), extrapolation="hold",
+              **kw)
     k = 2 * math.pi / (lam * L)
     cb = np.cos(np.radians(HEADS))
     e3 = np.abs(r.rao_heave[0, :, 0] - 1.0).max()
@@ -181,23 +183,111 @@ def quasi_static_errors(hull_or_p, lam=40.0):
 def test_quasi_static_limits_for_every_hull_of_the_parity_set():
     # THEORY.md: X3 → 1, X5/(kζ_a) → i cos β (engine frame) in long waves; issue 20 asks 1 % at λ/L 40.
     # Measured (docs/formulas.md section 6): 0.3-0.7 % in X3, 0.1-0.5 % in X5 for the ten hulls with
-    # x_f = 0; the rectangle (4.9) gave 77-99 % of the pitch limit for the ships (77 % for the Wigleys).
-    worst = {}
+    # x_f = 0, 0.5-0.6 % and 0.4-0.7 % for the S-175 (x_f = −4.36 m), whose pitch needs both completions
+    # of section 6: the Smith factor's depth deficit at the LCB (F14) and E5S's heave force at the LCF
+    # (4.11'); the rectangle (4.9) gave 77-99 % of the pitch limit for the ships (77 % for the Wigleys).
     for name, hull in _parity_hulls().items():
         e3, e5 = quasi_static_errors(hull)
         assert e3 < 0.01, (name, e3)
-        if hull.particulars.xf == 0.0:
-            assert e5 < 0.01, (name, e5)
-        worst[name] = e5
-    # The S-175 (x_f = −4.36 m, the only hull here with LCF ≠ LCG) misses 1 % in pitch by terms of order
-    # k·x_f that do not vanish relative to X5 (docs/formulas.md section 6: 2.1 % from the Smith factor
-    # applied at the LCF, the rest from E5S and A35 = −x_f·A33 as fitted): 6.1 % at β 120°, 3.5 % at 180°.
-    s175 = worst["S-175 (ITTC offsets)"]
-    assert 0.01 < s175 < 0.08
-    # the cause is the lever x_f: the same particulars with the LCF at G meet 1 %
-    p = _parity_hulls()["S-175 (ITTC offsets)"].particulars
+        assert e5 < 0.01, (name, e5)
+
+
+def test_quasi_static_pitch_of_the_s175_needs_both_lever_completions():
+    # The S-175 is the parity hull with the LCF away from G. Without either completion of docs/formulas.md
+    # section 6 its pitch misses the limit by a term of order k·x_f that does not vanish relative to X5:
+    # measured 3.2-6.0 % with neither, 1.6-3.2 % with the deficit at the LCB only (scattering_lever
+    # 'printed'), 2.7-4.6 % with E5S's lever only (lcb at the LCF, LCG + x_f, where (F12) puts the deficit).
+    hull = _parity_hulls()["S-175 (ITTC offsets)"]
+    p = hull.particulars
+    lcf = p.LCG + p.xf
+    assert p.xf < -4.0  # the lever this test is about
+    for kw in (dict(scattering_lever="printed"), dict(lcb=lcf), dict(scattering_lever="printed", lcb=lcf)):
+        assert quasi_static_errors(hull, **kw)[1] > 0.01, kw
+    # with both, what is left is of order k: halving k (λ/L 40 → 80) halves it; with neither it stays
+    e40, e80 = quasi_static_errors(hull)[1], quasi_static_errors(hull, lam=80.0)[1]
+    assert e80 < 0.6 * e40
+    old40 = quasi_static_errors(hull, scattering_lever="printed", lcb=lcf)[1]
+    old80 = quasi_static_errors(hull, lam=80.0, scattering_lever="printed", lcb=lcf)[1]
+    assert old80 > 0.9 * old40
+    # the same particulars with the LCF at G need neither (both completions vanish with x_f = 0)
     from dataclasses import replace
-    assert quasi_static_errors(replace(p, xf=0.0))[1] < 0.01
+    q = replace(p, xf=0.0)
+    assert quasi_static_errors(q)[1] == pytest.approx(quasi_static_errors(q, scattering_lever="printed")[1], rel=1e-12)
+    assert quasi_static_errors(q)[1] < 0.01
+
+
+def test_smith_deficit_acts_at_the_centre_of_buoyancy():
+    # docs/formulas.md (F14): ΔE5FK = −k d C_vp (x_f − x_BG)·E3FK, x_BG = LCB − LCG (0 at rest, the default).
+    # Reference: the long-wave moment balance about G, to first order in k (seed 000's frame, per ζ' at G):
+    # E5FK − C53 − C55·(ik cos β) = ρgk∇·(x_G − x_B)·... = 0 for a hull at rest (the deficit and the heave
+    # inertia ω²M = ρgk∇ act on one vertical), but ρgk∇·x_f with the deficit at the LCF (lcb = LCF).
+    p = engine.Particulars(L=100.0, B=20.0, d=5.0, Cb=0.6, Cw=0.75, xf=-1.5, LCG=0.8, OG=1.0, GML=120.0, kyy=25.0)
+    rho, g = 1025.0, engine.constants.G
+    lam = 4000.0  # kL = 1.6e-3
+    k = 2 * math.pi / (lam * p.L)
+    heads = [180.0, 135.0]
+    c = engine.Conditions(froude=0.0, headings_deg=heads, wavelength_ratios=lam)
+    at_rest, at_lcf = solve(p, c, rho=rho), solve(p, c, rho=rho, lcb=p.LCG + p.xf)
+    assert at_rest.lcb == p.LCG and at_lcf.lcb == p.LCG + p.xf
+    assert any("(F14)" in a for a in at_rest.assumptions)
+    assert not any("(F14)" in a for a in at_lcf.assumptions)
+    vol = p.Cb * p.L * p.B * p.d
+    rest = at_rest.restoring
+    ikc = 1j * k * np.cos(np.radians(heads))
+    unit = rho * g * k * vol * p.xf  # the old residual, ρgk∇x_f
+    for r, want in ((at_rest, 0.0), (at_lcf, 1.0)):
+        e5 = r.seed_frame["E5FK"][0, :, 0]
+        resid = (e5 - rest.C53 - rest.C55 * ikc) / unit
+        np.testing.assert_allclose(resid.real, want, atol=2e-2)  # O(kL, kd) = 1e-2 remainders
+    # exactly (F14) between the two, with E3FK unchanged
+    d = at_rest.seed_frame["E5FK"] - at_lcf.seed_frame["E5FK"]
+    want = -k * p.d * (p.Cb / p.Cw) * p.xf * at_rest.seed_frame["E3FK"]
+    np.testing.assert_allclose(d, want, rtol=1e-12)
+    np.testing.assert_array_equal(at_rest.E3FK, at_lcf.E3FK)
+    # x_f = 0 with LCB = LCG: nothing moves
+    q = engine.Particulars(L=100.0, B=20.0, d=5.0, Cb=0.6, Cw=0.75, xf=0.0, OG=1.0, GML=120.0, kyy=25.0)
+    cq = engine.Conditions(froude=0.0, headings_deg=heads, wavelength_ratios=[0.7, 1.0])
+    np.testing.assert_array_equal(solve(q, cq).E5FK, solve(q, cq, lcb=0.0).E5FK)
+    # lcb is validated
+    for bad in (float("nan"), 60.0, "aft"):
+        with pytest.raises(engine.InputError) as err:
+            engine.solve_formulas(p, c, lcb=bad)
+        assert [e[0] for e in err.value.problems] == ["lcb"]
+
+
+def test_scattering_lever_puts_e5s_heave_force_at_the_lcf():
+    # docs/formulas.md (4.11'): E5S = E5S_F − x_f·E3S, E5S_F the moment about the LCF with f_Re5, f_Im5.
+    # References: (a) translating the hull's waterline by x_f translates its force distribution, so the
+    # moment about the LCF, E5S + x_f·E3S, is the x_f = 0 hull's E5S times the phase e^{−ik̄_l x̄_f} of the
+    # shift (exact, every λ/L); (b) (4.11) as printed differs from it by the lever term with f5 in place of
+    # f3: in long waves x_f·[(f_Im5 − f_Re3)π/8 − i(f_Re5 − f_Im3)]·ρgkB²LC_w, an order-k moment.
+    base = dict(L=100.0, B=16.0, d=6.0, Cb=0.6, Cw=0.75, OG=0.5, GML=150.0, kyy=25.0)
+    p, p0 = engine.Particulars(xf=-1.5, **base), engine.Particulars(xf=0.0, **base)
+    rho, g = 1025.0, engine.constants.G
+    heads, lams = [180.0, 135.0, 60.0], [0.7, 1.0, 1.5, 40.0, 80.0]
+    c = engine.Conditions(froude=[0.0, 0.15], headings_deg=heads, wavelength_ratios=lams)
+    new, old, zero = (solve(q, c, rho=rho, extrapolation="hold", scattering_lever=lv)
+                      for q, lv in ((p, "heave"), (p, "printed"), (p0, "heave")))
+    k = 2 * np.pi / (np.array(lams) * p.L)
+    kl = k * p.L * np.cos(np.radians(heads))[:, None]  # (n_heading, n_wl)
+    e3, e5 = new.seed_frame["E3S"], new.seed_frame["E5S"]
+    want = zero.seed_frame["E5S"] * np.exp(-1j * kl * p.xf / p.L)
+    np.testing.assert_allclose(e5 + p.xf * e3, want, rtol=1e-12, atol=1e-12 * np.abs(want).max())
+    np.testing.assert_array_equal(new.seed_frame["E3S"], old.seed_frame["E3S"])  # (4.10) as printed either way
+    # (b) at λ/L 40 and 80, Fn 0, β 180°; (4.12) held at λ/L 1.5: f_Re3 1.25, f_Im3 0.465, f_Re5 0.24,
+    # f_Im5 1.34 (by hand), so the printed lever's excess is x_f·(0.0353 + 0.225i)·ρgkB²LC_w
+    lever = (old.seed_frame["E5S"] - e5)[0, 0, 3:] / (rho * g * k[3:] * p.B**2 * p.L * p.Cw * p.xf)
+    np.testing.assert_allclose(lever, 0.09 * np.pi / 8 + 0.225j, rtol=0.02)  # O(kB) = 1e-2 remainders
+    # the same for x_f = 0
+    z_old = solve(p0, c, rho=rho, extrapolation="hold", scattering_lever="printed")
+    np.testing.assert_array_equal(z_old.seed_frame["E5S"], zero.seed_frame["E5S"])
+    # validated and recorded
+    with pytest.raises(engine.InputError) as err:
+        engine.solve_formulas(p, c, scattering_lever="lcf")
+    assert [e[0] for e in err.value.problems] == ["scattering_lever"]
+    assert new.scattering_lever == "heave" and any("(4.11')" in a for a in new.assumptions)
+    assert not any("(4.11')" in a for a in zero.assumptions + old.assumptions)
+    assert new.to_xarray(added_resistance=False).attrs["scattering_lever"] == "heave"
 
 
 def test_waterplane_is_validated_and_recorded():

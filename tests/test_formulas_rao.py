@@ -111,7 +111,8 @@ def test_radiation_coupling_of_an_offset_box_matches_strip_and_keeps_the_rao():
     for lcg in (0.0, 1.0):
         hull = engine.box_hull(10.0, 2.0, 0.5, n_sections=20, OG=0.25, kyy=2.5, LCG=lcg)
         s = engine.solve_strip(hull, conds, engine.StripOptions(n_panels=12))
-        r = solve(hull, conds)
+        # the box's centre of buoyancy stays at midship (with G moved it is not at rest): (F14) needs it
+        r = solve(hull, conds, lcb=hull.hydrostatics().lcb)
         xf = hull.particulars.xf
         assert xf == pytest.approx(-lcg, abs=1e-12)
         if lcg:
@@ -123,10 +124,12 @@ def test_radiation_coupling_of_an_offset_box_matches_strip_and_keeps_the_rao():
         dev[lcg] = (np.abs(r.rao_heave - s.rao("exact")[..., 2]).max(),
                     np.abs((r.rao_pitch - s.rao("exact")[..., 4]) / k).max())
     # Moving G by L/10 must not multiply the formula-strip deviation (the fits (2.9), (4.12) differ from
-    # strip by about 0.1 in X3 and 0.15 in X5/(kζ_a) here; measured after the fix: 0.11, 0.16 with the
-    # offset against 0.08, 0.12 without; 0.51, 0.46 before it). The margins cover the fits' own error.
-    assert dev[1.0][0] < dev[0.0][0] + 0.1
-    assert dev[1.0][1] < dev[0.0][1] + 0.15
+    # strip by about 0.1 in X3 and 0.15 in X5/(kζ_a) here). Measured, max over λ/L 1.5, 2 (X3, X5/(kζ_a)):
+    # 0.083, 0.117 with G at midship; with the offset 0.51, 0.46 without (M4), 0.112, 0.159 with (M4) alone,
+    # 0.080, 0.105 with E5S's heave force at the LCF (4.11') and the depth deficit at the box's LCB (F14)
+    # (issue 20). With every vertical force on its own line of action the offset adds nothing.
+    assert dev[1.0][0] < dev[0.0][0] + 0.02
+    assert dev[1.0][1] < dev[0.0][1] + 0.02
 
 
 @pytest.mark.parametrize("beta_deg, lam_L", [(0.0, 0.4), (30.0, 0.35), (180.0, 1.0)])

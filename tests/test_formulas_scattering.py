@@ -45,14 +45,25 @@ def _seed_e3s_e5s(L, B, d, Cb, Cw, xf, lam_L, beta_deg, Fn, g):
     e3 = -(we / w) * k * B * (fr3 * mp.pi / 8 - 1j * fi3) * ph * Sw * (2 / kl * mp.sin(Cw * kl / 2))
     br = 1 / kl * ((2 / kl + 2j * xfb) * mp.sin(Cw * kl / 2) - Cw * mp.cos(Cw * kl / 2))
     e5 = -(we / w) * k * B * (1j * fi5 * mp.pi / 8 + fr5) * ph * Sw * br
-    return complex(e3), complex(e5)
+    # (4.11'): the bracket's lever term (2i x̄_f/k̄_l)·sin(C_w k̄_l/2) taken out of the f5-corrected moment
+    # and the heave force (4.10) put at the LCF instead: E5S = E5S_F − x̄_f·E3S
+    lever = -(we / w) * k * B * (1j * fi5 * mp.pi / 8 + fr5) * ph * Sw * (2j * xfb / kl * mp.sin(Cw * kl / 2))
+    e5_heave = e5 - lever - xfb * e3
+    return complex(e3), complex(e5), complex(e5_heave)
 
 
 @pytest.mark.parametrize("beta_deg, lam_L, Fn", [(180.0, 1.0, 0.15), (135.0, 1.2, 0.15), (150.0, 0.7, 0.0), (30.0, 1.5, 0.1)])
 def test_e3s_e5s_against_the_printed_equations(beta_deg, lam_L, Fn):
     p = engine.Particulars(**HULL)
-    r = solve(p, engine.Conditions(froude=Fn, headings_deg=beta_deg, wavelength_ratios=lam_L))
-    e3, e5 = _seed_e3s_e5s(2.0, 0.3, 0.125, 0.56073, 0.69333, 0.03, lam_L, beta_deg, Fn, engine.constants.G)
+    c = engine.Conditions(froude=Fn, headings_deg=beta_deg, wavelength_ratios=lam_L)
+    r = solve(p, c, scattering_lever="printed")
+    e3, e5, e5_heave = _seed_e3s_e5s(2.0, 0.3, 0.125, 0.56073, 0.69333, 0.03, lam_L, beta_deg, Fn, engine.constants.G)
+    # the default (docs/formulas.md (4.11')): E3S as printed, E5S's lever term with (4.10)'s corrections
+    d = solve(p, c)
+    assert d.scattering_lever == "heave" and r.scattering_lever == "printed"
+    assert complex(d.nondim("E3S")[0, 0, 0]) == pytest.approx(e3, rel=1e-12)
+    assert complex(d.nondim("E5S")[0, 0, 0]) == pytest.approx(e5_heave, rel=1e-12)
+    assert abs(e5_heave - e5) > 1e-3 * abs(e5)  # x̄_f = 0.015: the two differ
     assert complex(r.nondim("E3S")[0, 0, 0]) == pytest.approx(e3, rel=1e-12)
     assert complex(r.nondim("E5S")[0, 0, 0]) == pytest.approx(e5, rel=1e-12)
     # dimensional: E3S = (E3S/ρgζBL)·ρgBL in seed 000's frame; with LCG = 0 the engine value is the same
@@ -64,7 +75,7 @@ def test_head_sea_worked_numbers():
     # modified-Wigley-like hull, Fn 0.15, β 180°, λ/L 1 (by hand, then mpmath dps=30 above):
     # k = π = 3.14159 1/m, ω = 5.5505 rad/s, ω_e = ω + kU = 5.5505 + 3.14159·0.15·4.4287 = 7.6375
     # ω_e/ω = 1.37600; kB = 0.94248; e^{-kdC_vp} = e^{-0.31757} = 0.72787; k̄_l = -2π
-    e3, e5 = _seed_e3s_e5s(2.0, 0.3, 0.125, 0.56073, 0.69333, 0.0, 1.0, 180.0, 0.15, engine.constants.G)
+    e3, e5, _ = _seed_e3s_e5s(2.0, 0.3, 0.125, 0.56073, 0.69333, 0.0, 1.0, 180.0, 0.15, engine.constants.G)
     g = engine.constants.G
     we_w = 1 + math.pi * 0.15 * math.sqrt(2 * g) / math.sqrt(g * math.pi)
     assert we_w == pytest.approx(1.37600, abs=1e-5)
@@ -143,7 +154,7 @@ def test_convention_conversion_with_lcg_offset():
         np.testing.assert_allclose(r1.nondim(name), r0.nondim(name), rtol=1e-13)
 
 
-def _time_domain_relative_motion(L, B, d, Cb, Cw, xf, lam_L, beta_deg, Fn, g, t, rho):
+def _time_domain_relative_motion(L, B, d, Cb, Cw, xf, lam_L, beta_deg, Fn, g, t, rho, lever="printed"):
     """Relative-motion heave force and pitch moment (seed 000 (4.5) before any complex algebra), by quadrature.
 
     Seed 000's frame: x from G, z up, upward elevation ζ_a cos(ωt − k x_e cos β) in the earth frame with
@@ -153,6 +164,8 @@ def _time_domain_relative_motion(L, B, d, Cb, Cw, xf, lam_L, beta_deg, Fn, g, t,
     a' = ρB²π/8, b' = ρB²|ω_e| (d_e = 0 for the damping) on the rectangle (4.9), times the beam-wise
     factor (2/k̄_w) sin(k̄_w/2); E3 = ∫f dx, E5 = −∫x f dx. The corrections (4.12) scale a' and b'
     (f_Re3, f_Im3 for heave; f_Im5, f_Re5 for pitch). Gauss-Legendre, 200 nodes, on the rectangle.
+    ``lever="printed"``: E5 = −∫x f5 dx, (4.11) as printed; ``"heave"`` (4.11'): the heave force density f3
+    acts at the LCF and f5 carries the moment about it, E5 = −∫(x − x_f) f5 dx − x_f ∫f3 dx.
     """
     k = 2 * math.pi / (lam_L * L)
     w = math.sqrt(g * k)
@@ -171,25 +184,30 @@ def _time_domain_relative_motion(L, B, d, Cb, Cw, xf, lam_L, beta_deg, Fn, g, t,
     a_, b_ = rho * B**2 * math.pi / 8, rho * B**2 * abs(we)
     f3 = (fr3 * a_ * acc + fi3 * b_ * vel)
     f5 = (fi5 * a_ * acc + fr5 * b_ * vel)
+    if lever == "heave":
+        return float(np.sum(wx * f3)), float(-np.sum(wx * (x - xf) * f5) - xf * np.sum(wx * f3)), we
     return float(np.sum(wx * f3)), float(-np.sum(wx * x * f5)), we
 
 
+@pytest.mark.parametrize("lever", ["heave", "printed"])
 @pytest.mark.parametrize("beta_deg, lam_L", [(0.0, 0.4), (30.0, 0.4), (0.0, 1.2), (180.0, 0.8)])
-def test_scattering_time_history_matches_relative_motion_in_every_region(beta_deg, lam_L):
+def test_scattering_time_history_matches_relative_motion_in_every_region(beta_deg, lam_L, lever):
     # Fn 0.3: β 0° and 30° at λ/L 0.4 are in region III (the ship overtakes the waves, ω_e < 0, seed 001
     # Note 1); λ/L 1.2 following and 0.8 head are not. Re[E e^{iω_e t}] with the result's complex E and
     # the SIGNED ω_e must equal the time-domain relative-motion force at every t. With |ω_e| in the
     # time factor (the first version) the region-III added-mass part had the wrong sign.
     p = engine.Particulars(L=100.0, B=16.0, d=6.0, Cb=0.6, Cw=0.75, xf=-1.5, OG=0.5, GML=150.0, kyy=25.0)
     g, rho = engine.constants.G, 1025.0
-    r = solve(p, engine.Conditions(froude=0.3, headings_deg=beta_deg, wavelength_ratios=lam_L), rho=rho)
+    r = solve(p, engine.Conditions(froude=0.3, headings_deg=beta_deg, wavelength_ratios=lam_L), rho=rho,
+              scattering_lever=lever)
     e3 = complex(r.nondim("E3S")[0, 0, 0]) * rho * g * 16.0 * 100.0  # seed 000's frame, per ζ_a = 1 m
     e5 = complex(r.nondim("E5S")[0, 0, 0]) * rho * g * 16.0 * 100.0**2
     _, _, we = _time_domain_relative_motion(100.0, 16.0, 6.0, 0.6, 0.75, -1.5, lam_L, beta_deg, 0.3, g, 0.0, rho)
     assert float(r.omega_e[0, 0, 0]) == pytest.approx(we, rel=1e-12)  # signed, as the strip engine's
     assert (we < 0) == (lam_L == 0.4)
     for t in np.linspace(0.0, 2 * math.pi / abs(we), 7):
-        f3, m5, _ = _time_domain_relative_motion(100.0, 16.0, 6.0, 0.6, 0.75, -1.5, lam_L, beta_deg, 0.3, g, t, rho)
+        f3, m5, _ = _time_domain_relative_motion(100.0, 16.0, 6.0, 0.6, 0.75, -1.5, lam_L, beta_deg, 0.3, g, t, rho,
+                                                  lever)
         scale3, scale5 = abs(e3), abs(e5)
         assert (e3 * np.exp(1j * we * t)).real == pytest.approx(f3, abs=1e-9 * scale3)
         assert (e5 * np.exp(1j * we * t)).real == pytest.approx(m5, abs=1e-9 * scale5)

@@ -25,7 +25,8 @@ from .restoring import moment_scale as _moment_scale
 from .restoring import restoring as _restoring
 from .result import CONVENTION, LABELS, FormulaResult, engine_phase
 
-__all__ = ["solve_formulas", "FormulaResult", "LABELS", "CONVENTION", "EXTRAPOLATIONS", "WATERPLANES"]
+__all__ = ["solve_formulas", "FormulaResult", "LABELS", "CONVENTION", "EXTRAPOLATIONS", "WATERPLANES",
+           "SCATTERING_LEVERS"]
 
 
 def _range_note(what, symbol, values, lo, hi, where=""):
@@ -51,10 +52,11 @@ def _full(a, shape):
 
 EXTRAPOLATIONS = ("seed", "hold")
 WATERPLANES = _fk.WATERPLANES  # ("power-law", "rectangle"): the FK forms' waterline
+SCATTERING_LEVERS = _sc.SCATTERING_LEVERS  # ("heave", "printed"): the lever of E5S's heave-force part
 
 
 def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="seed",
-                   waterplane="power-law") -> FormulaResult:
+                   waterplane="power-law", lcb=None, scattering_lever="heave") -> FormulaResult:
     """Evaluate seed 000's closed forms and the derived pieces for ``particulars`` over ``conditions``.
 
     Every point of the (n_speed, n_heading, n_wavelength) grid is evaluated at once (numpy, no loop
@@ -83,6 +85,15 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
         ``'rectangle'`` the rectangle (4.9) of area B·L·C_w (the first version's (F5), (F6)). E3S and E5S
         keep seed 000's rectangle (4.9) as printed either way. A box (C_w = 1) gives the same numbers
         with both when GM_L is its BM_L.
+    lcb : float, optional
+        Longitudinal centre of buoyancy, m from midship, positive forward: where the depth deficit of the
+        Froude-Krylov heave force acts (docs/formulas.md (F14)). None: LCG, the hull at rest (buoyancy and
+        weight on one vertical), the equilibrium the motion equation (M1)-(M2) is linearised about.
+    scattering_lever : {'heave', 'printed'}, default 'heave'
+        The lever part −x_f·(heave force) of the scattering moment E5S: ``'heave'`` takes it with the heave
+        scattering force (4.10) and its corrections, so that E5S's heave force acts at the LCF as (4.9)
+        assumes (docs/formulas.md (4.11')); ``'printed'`` is (4.11) as printed, f_Re5 and f_Im5 (4.12) on the
+        whole moment. The same for x_f = 0.
 
     Returns
     -------
@@ -95,8 +106,8 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
     ------
     engine.InputError
         Impossible inputs, every problem named: invalid particulars, ``conditions`` that is not an
-        ``engine.Conditions``, an unknown ``extrapolation`` or ``waterplane``, ``rho`` or ``g`` not finite
-        and > 0.
+        ``engine.Conditions``, an unknown ``extrapolation``, ``waterplane`` or ``scattering_lever``, ``rho``
+        or ``g`` not finite and > 0, ``lcb`` not finite or more than L/2 from midship.
 
     Warns
     -----
@@ -134,9 +145,17 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
     if not (isinstance(waterplane, str) and waterplane in WATERPLANES):
         problems.add("waterplane", waterplane, "'power-law' (the waterline (2.4), the default) or 'rectangle' "
                      "(seed 000's (4.9)) for the Froude-Krylov forces")
+    if not (isinstance(scattering_lever, str) and scattering_lever in SCATTERING_LEVERS):
+        problems.add("scattering_lever", scattering_lever, "'heave' (E5S's heave force at the LCF with the corrections "
+                     "of (4.10), the default) or 'printed' (seed 000's (4.11) as printed)")
     for name, val in (("rho", rho), ("g", g)):
         if val is not None and not (isinstance(val, (int, float)) and math.isfinite(val) and val > 0):
             problems.add(name, val, "a finite value > 0 (or None for the default)")
+    if lcb is not None:
+        half = getattr(particulars, "L", math.nan) / 2.0
+        if not (isinstance(lcb, (int, float)) and math.isfinite(lcb) and not abs(lcb) > half):
+            problems.add("lcb", lcb, "a finite distance in m from midship, |lcb| ≤ L/2 (or None for LCG, the hull "
+                         "at rest)")
     try:
         particulars.validate()
     except InputError as err:
@@ -146,10 +165,11 @@ def solve_formulas(particulars, conditions, rho=None, g=None, *, extrapolation="
     problems.raise_if_any()
     rho, g = constants.resolve(rho, g)
     with np.errstate(divide="ignore", invalid="ignore"):  # NaN only where ω_e = 0, reported in notes
-        return _solve(particulars, conditions, rho, g, extrapolation, waterplane)
+        return _solve(particulars, conditions, rho, g, extrapolation, waterplane, lcb, scattering_lever)
 
 
-def _solve(p, conditions, rho, g, extrapolation="seed", waterplane="power-law") -> FormulaResult:
+def _solve(p, conditions, rho, g, extrapolation="seed", waterplane="power-law", lcb=None,
+           scattering_lever="heave") -> FormulaResult:
     """The grid evaluation behind :func:`solve_formulas` (inputs already validated)."""
     L, B, d, Cb, Cw, xf = p.L, p.B, p.d, p.Cb, p.Cw, p.xf
     Cvp = Cb / Cw
@@ -205,7 +225,20 @@ def _solve(p, conditions, rho, g, extrapolation="seed", waterplane="power-law") 
     # waterline: (F5), (F6) or (F12) with (F13); seed 000's frame, per unit ζ' at G
     ratio = omega_es / omega[None, None, :]  # signed ω_e/ω of (4.5): the a33 part ∝ ω_e, the b33 part ∝ |ω_e|
     factors = _fk.waterplane_factors(k, b3, L, B, d, Cb, Cw, xf)  # (1, n_heading, n_wavelength)
-    s3, s5 = _sc.scattering(k, ratio, b3, lam3, L, B, d, Cb, Cw, xf, factors=factors, hold=hold)
+    s3, s5 = _sc.scattering(k, ratio, b3, lam3, L, B, d, Cb, Cw, xf, factors=factors, hold=hold,
+                            lever=scattering_lever)
+    if scattering_lever == "heave" and xf != 0.0:
+        assumptions.append(
+            f"the scattering moment E5S carries the heave scattering force (4.10) at the LCF, lever x_f = "
+            f"{xf:.4g} m, with f_Re5, f_Im5 (4.12) on its moment about the LCF (docs/formulas.md (4.11'); "
+            "scattering_lever='printed' is (4.11) as printed)")
+    lcb_used = p.LCG if lcb is None else float(lcb)
+    x_bg = lcb_used - p.LCG  # LCB − LCG: 0 for a hull at rest
+    if xf != x_bg:
+        assumptions.append(
+            f"the depth deficit of the Froude-Krylov heave force (the Smith factor of (F1)) acts at the LCB, "
+            f"{lcb_used:.4g} m from midship" + (" (= LCG: the hull at rest)" if lcb is None else "") +
+            ", not at the LCF (docs/formulas.md (F14))")
     if waterplane == "power-law":
         scale = _moment_scale(rest, p)
         fk_factors = _fk.waterplane_factors(k, b3, L, B, d, Cb, Cw, xf, waterplane, scale)
@@ -222,7 +255,7 @@ def _solve(p, conditions, rho, g, extrapolation="seed", waterplane="power-law") 
         assumptions.append("Froude-Krylov force and moment on seed 000's rectangle (4.9) (waterplane='rectangle'): "
                            "in long waves the pitch moment carries the rectangle's inertia B(C_w L)³/12, not the "
                            "restoring's (docs/formulas.md section 6)")
-    f3, f5 = _fk.froude_krylov(k, b3, L, B, d, Cb, Cw, xf, factors=fk_factors)
+    f3, f5 = _fk.froude_krylov(k, b3, L, B, d, Cb, Cw, xf, factors=fk_factors, x_bg=x_bg)  # (F14)
     f1, f2 = rho * g * B * L, rho * g * B * L**2
     seed = {"E3S": s3 * f1, "E5S": s5 * f2, "E3FK": f3 * f1, "E5FK": f5 * f2}
     # beam sea (4.15) fed by the formula A33, B33 (ω_e = ω at β = 90°)
@@ -264,4 +297,5 @@ def _solve(p, conditions, rho, g, extrapolation="seed", waterplane="power-law") 
         rao_heave=eng["rao_heave"], rao_pitch=eng["rao_pitch"],
         restoring=rest, mass=mass, inertia55=inertia, kyy=kyy,
         notes=notes, assumptions=assumptions, seed_frame=seed, waterplane=waterplane, fk_moment_scale=scale,
+        lcb=lcb_used, scattering_lever=scattering_lever,
     )

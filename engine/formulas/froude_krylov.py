@@ -150,14 +150,32 @@ def waterplane_factors(k, beta, L, B, d, Cb, Cw, xf, waterplane="rectangle", mom
     return c, rect_heave_integral(kl, Cw), rect_pitch_bracket(kl, Cw, xf / L)
 
 
-def froude_krylov(k, beta, L, B, d, Cb, Cw, xf, factors=None):
-    """E3FK/(ρgζ_aBL) and E5FK/(ρgζ_aBL²) in seed 000's frame: docs/formulas.md (F5), (F6), (F12).
+def deficit_at_buoyancy(k, L, d, Cb, Cw, xf, x_bg, e3):
+    """ΔE5FK/(ρgζ_aBL²) that moves the Smith factor's depth deficit from the LCF to the LCB: docs (F14).
+
+    The Smith factor e^{−kdC_vp} of (F1) takes the heave force's depth deficit, ρgk∇ to first order in k,
+    spread like the waterline and so centred at the LCF; the deficit is ρgk∫S(x)dx, centred at the LCB.
+    To first order in kdC_vp the deficit is −kdC_vp·E3FK; moved from the lever x_f to x_BG it changes
+    E5 = −∫x f3 dx by −kdC_vp·(x_f − x_BG)·E3FK. xf = LCF − LCG, x_bg = LCB − LCG (0 for a hull at rest),
+    both in m; e3 = E3FK/(ρgζ_aBL) (any shape, broadcast with k). Seed 000's frame.
+    """
+    k = np.asarray(k, dtype=float)
+    return -k * d * (Cb / Cw) * ((xf - x_bg) / L) * e3
+
+
+def froude_krylov(k, beta, L, B, d, Cb, Cw, xf, factors=None, x_bg=None):
+    """E3FK/(ρgζ_aBL) and E5FK/(ρgζ_aBL²) in seed 000's frame: docs/formulas.md (F5), (F6), (F12), (F14).
 
     ``factors`` from :func:`waterplane_factors` choose the waterline (the rectangle (4.9) when None).
+    ``x_bg`` = LCB − LCG in m: when given, the depth deficit of the Smith factor acts at the LCB (F14);
+    None gives the bare forms (F5), (F6), (F12), whose deficit acts at the LCF.
 
     k = ω²/g the wave number, beta the heading in rad (180° head), broadcast together,
     # k, beta: (n_speed, n_heading, n_wavelength). xf = LCF − LCG in m. No ω_e/ω factor: the FK
     pressure is exact in x (seed 001 (65)). Pitch: the bottom's −x·n3 part only (no z·n1 term).
     """
     c, h, pb = waterplane_factors(k, beta, L, B, d, Cb, Cw, xf) if factors is None else factors
-    return c * h, 1j * c * pb  # (F5), (F6)
+    e3, e5 = c * h, 1j * c * pb  # (F5), (F6) or (F7), (F12)
+    if x_bg is not None and xf != x_bg:
+        e5 = e5 + deficit_at_buoyancy(k, L, d, Cb, Cw, xf, x_bg, e3)  # (F14)
+    return e3, e5

@@ -94,6 +94,8 @@ class FormulaResult:
     labels: dict = field(default_factory=lambda: dict(LABELS))
     waterplane: str = "power-law"  # the FK forms' waterline: 'power-law' (2.4) or 'rectangle' (4.9)
     fk_moment_scale: float = 1.0  # s = ∇·GM_L/I_L of the power-law FK moment (docs/formulas.md (F13)); 1 for 'rectangle'
+    lcb: float = float("nan")  # m from midship: where the FK depth deficit acts (docs/formulas.md (F14)); LCG unless given
+    scattering_lever: str = "heave"  # E5S's heave-force lever: 'heave' (4.11') or 'printed' (4.11)
     convention: str = CONVENTION
 
     @property
@@ -260,7 +262,8 @@ class FormulaResult:
                       "mass": float(self.mass), "inertia55": float(self.inertia55), "kyy": float(self.kyy),
                       "C33": float(r.C33), "C35": float(r.C35), "C53": float(r.C53), "C55": float(r.C55),
                       "notes": notes, "assumptions": list(self.assumptions), "waterplane": self.waterplane,
-                      "fk_moment_scale": float(self.fk_moment_scale)}
+                      "fk_moment_scale": float(self.fk_moment_scale), "lcb": float(self.lcb),
+                      "scattering_lever": self.scattering_lever}
         return label(arrays, coords, dofs={"influenced_dof": ("heave", "pitch"), "dof": ("heave", "pitch")},
                      resistance_methods=methods, attributes=attributes)
 

@@ -20,8 +20,12 @@ def f_scattering(lam_L):
     return 0.48 * r + 0.53, 0.13 * r + 0.27, -0.08 * r + 0.36, 0.52 * r + 0.56
 
 
-def scattering(k, omega_ratio, beta, lam_L, L, B, d, Cb, Cw, xf, corrected=True, factors=None, hold=False):
-    """E3S/(ρgζ_aBL) (4.10) and E5S/(ρgζ_aBL²) (4.11), any heading.
+SCATTERING_LEVERS = ("heave", "printed")  # solve_formulas' ``scattering_lever``: docs/formulas.md (4.11')
+
+
+def scattering(k, omega_ratio, beta, lam_L, L, B, d, Cb, Cw, xf, corrected=True, factors=None, hold=False,
+               lever="printed"):
+    """E3S/(ρgζ_aBL) (4.10) and E5S/(ρgζ_aBL²) (4.11) or (4.11'), any heading.
 
     omega_ratio = ω_e/ω with the SIGNED ω_e (negative in region III, seed 001 Note 1): in (4.5) the
     added-mass part iω_e·a33 changes sign with ω_e while the damping part b33 ∝ |ω_e| does not, so the
@@ -29,6 +33,9 @@ def scattering(k, omega_ratio, beta, lam_L, L, B, d, Cb, Cw, xf, corrected=True,
     All arrays broadcast: # k, omega_ratio, beta, lam_L: (n_speed, n_heading, n_wl).
     ``corrected=False`` sets every f of (4.12) to 1 (the bare relative-motion form (4.7), (4.8)).
     Notes: corrections fitted for λ/L 0.5-1.5 at 5 kt; ``hold`` evaluates them at the nearer end outside.
+    ``lever="printed"``: (4.11) as printed, f_Re5 and f_Im5 on the whole bracket P = P_F + i x̄_f H, the
+    lever term i x̄_f H included; ``"heave"``: (4.11'), f_Re5, f_Im5 on the moment about the LCF (P_F) and
+    the lever term as the heave force (4.10) at the LCF, E5S = E5S_F − x̄_f·E3S (the same for x_f = 0).
     """
     k = np.asarray(k, dtype=float)
     if corrected:
@@ -36,18 +43,22 @@ def scattering(k, omega_ratio, beta, lam_L, L, B, d, Cb, Cw, xf, corrected=True,
     else:
         fr3 = fi3 = fr5 = fi5 = 1.0
     c, h, pb = waterplane_factors(k, beta, L, B, d, Cb, Cw, xf) if factors is None else factors
+    heave_lever = lever == "heave" and xf != 0.0
+    if heave_lever:
+        pb = pb - 1j * (xf / L) * h  # P_F: the rectangle's moment about the LCF, (C_w²/2)·j1 of (F3)
     pre = -k * B * c
     ratio = np.asarray(omega_ratio, dtype=float)
     if not np.any(ratio < 0):
         e3 = pre * (fr3 * np.pi / 8.0 - 1j * fi3) * h  # (4.10)
         e5 = pre * (1j * fi5 * np.pi / 8.0 + fr5) * pb  # (4.11)
         # ω_e/ω last: the rest lives on the (heading, wavelength) grid only
-        return ratio * e3, ratio * e5
+        e3, e5 = ratio * e3, ratio * e5
+        return (e3, e5 - (xf / L) * e3) if heave_lever else (e3, e5)  # (4.11')
     # region III present: added-mass parts (π/8) with ω_e/ω, damping parts with |ω_e|/ω, from (4.5)
     aratio = np.abs(ratio)
     e3 = ratio * (pre * fr3 * np.pi / 8.0 * h) + aratio * (pre * (-1j * fi3) * h)  # (4.10)
     e5 = ratio * (pre * 1j * fi5 * np.pi / 8.0 * pb) + aratio * (pre * fr5 * pb)  # (4.11)
-    return e3, e5
+    return (e3, e5 - (xf / L) * e3) if heave_lever else (e3, e5)  # (4.11')
 
 
 def scattering_beam_sea(k, KA33_rhoBL, KB33_rhoBLwe, B, d, Cvp):

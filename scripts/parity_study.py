@@ -26,6 +26,7 @@ LAMBDAS = [0.5, 0.7, 1.0, 1.5]
 QUANTITIES = ("A33", "A55", "B33", "B55", "E3S", "E5S", "E3FK", "E5FK", "rao_heave", "rao_pitch")
 WATERPLANE_QUANTITIES = ("E3FK", "E5FK", "rao_heave", "rao_pitch")  # what issue 20's FK waterline changes
 LONG_LAMBDAS = [2.0, 3.0, 5.0, 10.0]
+LEVER_QUANTITIES = ("E5FK", "E5S", "rao_heave", "rao_pitch")  # what the lever completions of issue 20 change
 
 
 def hulls(n_sections):
@@ -78,6 +79,73 @@ def own_waterline_scattering(hull, cmp):
     return e3 * conv, e5 * conv
 
 
+def lever_kwargs(p):
+    """The four combinations of issue 20's lever completions (docs/formulas.md (F14), (4.11')) by name."""
+    lcf = p.LCG + p.xf  # lcb at the LCF: the depth deficit where the bare (F12) puts it
+    return {"neither": dict(scattering_lever="printed", lcb=lcf), "(F14) only": dict(scattering_lever="printed"),
+            "(4.11') only": dict(lcb=lcf), "both (default)": {}}
+
+
+def lever_variants(hull, conds, cmp, mask):
+    """Issue 20: relative RMS against strip of LEVER_QUANTITIES with and without the lever completions."""
+    out = {}
+    for label, kw in lever_kwargs(hull.particulars).items():
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            c = engine.compare(hull, conds, strip=cmp.strip, formulas=engine.solve_formulas(
+                hull.particulars, conds, rho=hull.rho, **kw))
+        out[label] = {q: (c[q].rms(mask), c[q].rms_relative(mask)) for q in LEVER_QUANTITIES}
+    return out
+
+
+def lever_section(rows, n_sections):
+    """Issue 20: the hulls with x_f ≠ 0, with and without E5S's lever (4.11') and the deficit at the LCB (F14)."""
+    out = ["## Issue 20: the lever completions (x_f ≠ 0), before and after", "",
+           "Hulls of the set with the LCF away from G (x_f ≠ 0). Formulas with the defaults (waterplane 'power-law') "
+           "and the four combinations of the two completions of docs/formulas.md section 6: the Froude-Krylov "
+           "depth deficit at the LCB (F14) (off: `lcb` at the LCF, where (F12) puts it) and E5S's heave force at "
+           "the LCF with the heave corrections (4.11') (off: `scattering_lever=\"printed\"`, (4.11) as printed). "
+           "Same strip results and points as the first table; cells: RMS deviation (relative RMS).", "",
+           "| hull | variant | " + " | ".join(LEVER_QUANTITIES) + " |",
+           "|---|---|" + "---|" * len(LEVER_QUANTITIES)]
+    heads = [180.0, 150.0, 135.0, 120.0]
+    lams = LONG_LAMBDAS + [40.0]
+    long_rows = []
+    hs = hulls(n_sections)
+    for name, _p, r in rows:
+        if "levers" not in r:
+            continue
+        for label, vals in r["levers"].items():
+            out.append(f"| {name} | {label} | " + " | ".join(f"{a:.3g} ({rel:.0%})" for a, rel in vals.values()) + " |")
+        h = hs[name]
+        c = engine.Conditions(froude=0.0, headings_deg=heads, wavelength_ratios=lams)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            s = engine.solve_strip(h, c)
+        k = 2 * np.pi / (np.array(lams) * h.particulars.L)
+        cb = np.cos(np.radians(heads))[:, None]
+        cols = [("strip", s.rao()[0, :, :, 2], s.rao()[0, :, :, 4])]
+        for label, kw in lever_kwargs(h.particulars).items():
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                f = engine.solve_formulas(h, c, extrapolation="hold", **kw)
+            cols.append((label, f.rao_heave[0], f.rao_pitch[0]))
+        for li, lam in enumerate(lams):
+            cells = []
+            for _label, x3, x5 in cols:
+                e3 = np.abs(x3[:, li] - 1.0).max()
+                e5 = (np.abs(x5[:, li] / k[li] - 1j * cb[:, 0]) / np.abs(cb[:, 0])).max()
+                cells.append(f"{e3:.2%}, {e5:.2%}")
+            long_rows.append(f"| {name} | {lam:g} | " + " | ".join(cells) + " |")
+        labels = [lab for lab, _x3, _x5 in cols]
+    out += ["", "Quasi-static limits, the check of issue 20 (Fn 0, β 120-180°, extrapolation 'hold'): max over β of "
+            "abs(X3 − 1) and abs(X5/(kζ_a) − i cos β)/abs(cos β), engine frame (phase at O). A remainder of order k "
+            "halves when λ/L doubles; an order-k term of the moment that does not vanish relative to X5 ~ k stays.", "",
+            "| hull | λ/L | " + " | ".join(f"{lab}: X3, X5" for lab in labels) + " |",
+            "|---|---|" + "---|" * len(labels)] + long_rows + [""]
+    return out
+
+
 def _rel_rms(fnd, snd, mask):
     dev = np.abs(fnd - snd)[mask]
     ref = np.abs(snd)[mask]
@@ -112,6 +180,8 @@ def run(n_sections):
         r["E3S_beam"] = cmp["E3S_beam"].rms(beam), cmp["E3S_beam"].rms_relative(beam)
         r["before"] = {q: (rect[q].rms(not_beam), rect[q].rms_relative(not_beam)) for q in WATERPLANE_QUANTITIES}
         r["fk_moment_scale"] = cmp.formulas.fk_moment_scale
+        if hull.particulars.xf != 0.0:
+            r["levers"] = lever_variants(hull, conds, cmp, not_beam)
         # empirical added resistance (formula side) against the strip's free-body EXACT value, at speed
         head = np.zeros_like(fn0)
         head[1, 0] = True  # Fn 0.15, β 180°
@@ -315,6 +385,7 @@ def write(out, conds, rows, tables, timing, n_sections, elapsed):
     lines += ["", "Quantities from best to worst by the median relative RMS over the hulls: "
               + ", ".join(f"{c} {med[c]:.0%}" for c in order) + "."]
     lines += [""] + waterplane_section(rows)
+    lines += lever_section(rows, n_sections)
     lines += ["### Where the scattering deviation comes from", "",
               "Relative RMS of E3S and E5S (β 180° and 135°) split by speed, for the formula as printed and for "
               "the same formula with the hull's own waterline B̄_w(x̄)² integrated in (4.7), (4.8) instead of the "

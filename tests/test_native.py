@@ -31,72 +31,145 @@ def test_the_extension_is_built_and_used():
     assert native.lib().seasheet_has_openmp() == 1
 
 
-def test_exp_e1_kernel_is_numbas_to_the_bit():
-    from seasheet.engine.bem2d import green, green_numba
+# numba's references are computed in a child process with SEASHEET_KERNELS=numba (numba's kernels there, as
+# on a machine without the extension), so a failure in either implementation shows as a failed test
+_REFERENCES = """
+import sys
+import numpy as np
+sys.path.insert(0, sys.argv[2])
+import native_cases as cases
+from seasheet.engine.bem2d import green, green_numba, influence_numba
+from seasheet.engine.bem2d.green import _ASYM, _SMALL, _TAYLOR
+from seasheet.engine.farfield import _matmul
+from seasheet.engine.bem2d import grid
+from seasheet.engine.formulas import _rao_numba
+out = {}
+u = cases.kernel_points()
+out["e1"] = np.empty_like(u)
+green_numba._kernel_serial(u, out["e1"], _TAYLOR, _SMALL, _ASYM)
+prep, K = cases.assembly_case()
+ns, P, N = prep.SR["sym"].shape
+mats = [np.empty((K.size, ns, P, N), complex) for _ in range(4)]
+rep, ptr, targets = prep.groups
+influence_numba._assemble_serial(K, prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.Pf, prep.yn, prep.zn, prep.c, prep.s,
+                                 prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"], prep.DR["anti"],
+                                 N, rep, ptr, targets, *mats, _TAYLOR, _SMALL, _ASYM)
+out.update(Ss=mats[0], Ds=mats[1], Sa=mats[2], Da=mats[3])
+a, b = cases.matmul_case()
+out["mm"] = _matmul.stacked_matmul(a, b, np.empty((a.shape[0], a.shape[1], b.shape[2]), complex))
+T, kg, Kq = cases.grid_case()
+idx, w = grid.lagrange_weights(kg, Kq)
+out["ws"] = np.empty((Kq.size,) + T.shape[1:], complex)
+grid._kernel()(T, np.ascontiguousarray(idx, dtype=np.int64), np.ascontiguousarray(w), out["ws"])
+args = cases.solve2_case()
+out["x3"], out["x5"] = np.empty(args[0].size, complex), np.empty(args[0].size, complex)
+_rao_numba._solve2(*args, out["x3"], out["x5"])
+np.savez(sys.argv[1], **out)
+print("numba" in sys.modules)
+"""
 
+
+@pytest.fixture(scope="module")
+def numba_refs(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("numba_refs")
+    (folder / "native_cases.py").write_text(_CASES)
+    path = folder / "refs.npz"
+    env = dict(os.environ, SEASHEET_KERNELS="numba")
+    p = subprocess.run([sys.executable, "-c", _REFERENCES, str(path), str(folder)], env=env, capture_output=True,
+                       text=True, timeout=900)
+    assert p.returncode == 0, p.stderr[-3000:]
+    assert p.stdout.strip().splitlines()[-1] == "True"  # numba's kernels made them
+    sys.path.insert(0, str(folder))
+    try:
+        import native_cases
+    finally:
+        sys.path.remove(str(folder))
+    return dict(np.load(path)), native_cases
+
+
+_CASES = """
+import numpy as np
+
+
+def kernel_points():
     rng = np.random.default_rng(7)
     n = 60_000
     u = 10 ** rng.uniform(-8, 3, n) * np.exp(1j * rng.uniform(-np.pi, np.pi, n))  # every branch, both half planes
-    u = np.concatenate([u, [-2.0 + 0j, -2.0 - 0j, -0.01 + 0j, 0j, complex(np.nan, 1.0), complex(-np.inf, 0.0),
-                            64.0 - 0.0j, -0.125 + 0.0j, 1e300 + 1e300j]])
-    want = np.empty_like(u)
-    green_numba._kernel_serial(u, want, green._TAYLOR, green._SMALL, green._ASYM)
-    assert same(green.exp_e1(u, parallel=False), want)
-    assert same(green.exp_e1(u, parallel=True), want)
+    return np.concatenate([u, [-2.0 + 0j, -2.0 - 0j, -0.01 + 0j, 0j, complex(np.nan, 1.0), complex(-np.inf, 0.0),
+                               64.0 - 0.0j, -0.125 + 0.0j, 1e300 + 1e300j]])
 
 
-def test_influence_assembly_is_numbas_to_the_bit(monkeypatch):
-    from seasheet.engine.bem2d import Section, influence, influence_numba
-    from seasheet.engine.bem2d.green import _ASYM, _SMALL, _TAYLOR
+def assembly_case():
+    from seasheet.engine.bem2d import Section
     from seasheet.engine.bem2d.solver import _Prepared
 
     a, b = Section.lewis(0.15, -0.05, 1.0, 16), Section.semicircle(0.7, 16)
     y, z = np.vstack([a.y, b.y, a.y, b.y]), np.vstack([a.z, b.z, a.z, b.z])
-    prep = _Prepared(y, z, np.zeros((4, 16)), 4)  # with interior free-surface rows
-    K = np.array([1e-3, 0.4, 2.0, 9.0, 80.0, 2000.0])
-    for threaded in (False, True):
-        monkeypatch.setattr(influence, "use_parallel", lambda t=threaded: t)
-        got = influence.assemble_fused(K, prep)
-        ns, P, N = prep.SR["sym"].shape
-        out = [np.empty((K.size, ns, P, N), complex) for _ in range(4)]
-        rep, ptr, targets = prep.groups
-        influence_numba._assemble_serial(K, prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.Pf, prep.yn, prep.zn, prep.c,
-                                         prep.s, prep.L0s, prep.L0m, prep.SR["sym"], prep.DR["sym"], prep.SR["anti"],
-                                         prep.DR["anti"], N, rep, ptr, targets, *out, _TAYLOR, _SMALL, _ASYM)
-        for g, w in zip(got["sym"] + got["anti"], (out[0], out[1], out[2], out[3])):
-            assert same(g, w)
+    return _Prepared(y, z, np.zeros((4, 16)), 4), np.array([1e-3, 0.4, 2.0, 9.0, 80.0, 2000.0])
 
 
-def test_stacked_matmul_and_grid_interpolation_are_numbas_to_the_bit():
-    from seasheet.engine.bem2d import grid
-    from seasheet.engine.farfield import _matmul, kochin3d
-
+def matmul_case():
     rng = np.random.default_rng(11)
-    a = rng.normal(size=(5, 7, 9)) + 1j * rng.normal(size=(5, 7, 9))
-    b = rng.normal(size=(5, 9, 4)) + 1j * rng.normal(size=(5, 9, 4))
-    assert same(kochin3d._stacked_matmul(a, b), _matmul.stacked_matmul(a, b, np.empty((5, 7, 4), complex)))
+    return (rng.normal(size=(5, 7, 9)) + 1j * rng.normal(size=(5, 7, 9)),
+            rng.normal(size=(5, 9, 4)) + 1j * rng.normal(size=(5, 9, 4)))
+
+
+def grid_case():
+    rng = np.random.default_rng(13)
     T = rng.normal(size=(12, 3, 5, 5)) + 1j * rng.normal(size=(12, 3, 5, 5))
     kg = np.geomspace(0.1, 10.0, 12)
-    K = np.concatenate([rng.uniform(0.1, 10.0, 9), kg[[0, 5, 11]]])
-    idx, w = grid.lagrange_weights(kg, K)
-    want = np.empty((K.size, 3, 5, 5), complex)
-    grid._kernel()(T, np.ascontiguousarray(idx, dtype=np.int64), np.ascontiguousarray(w), want)
-    assert same(grid.interpolate({"sym": T}, kg, K)["sym"], want)
+    return T, kg, np.concatenate([rng.uniform(0.1, 10.0, 9), kg[[0, 5, 11]]])
 
 
-def test_formula_solve_is_numbas_to_the_bit():
-    from seasheet.engine.formulas import _rao_numba, rao
-
+def solve2_case():
     rng = np.random.default_rng(5)
     n = 500
     w = rng.uniform(0.1, 3.0, n)
     A33, A55, B33, B55, A35, B35 = (rng.uniform(0.0, 1e3, n) for _ in range(6))
     E3, E5 = (rng.normal(size=n) + 1j * rng.normal(size=n) for _ in range(2))
-    x3, x5 = rao.heave_pitch_rao(w, 900.0, 4e4, A33, A55, B33, B55, 5e3, -300.0, -300.0, 2e6, E3, E5, A35=A35, B35=B35)
-    y3, y5 = np.empty(n, complex), np.empty(n, complex)
-    _rao_numba._solve2(w, 900.0, 4e4, A33, A55, B33, B55, A35, B35, 5e3, -300.0, -300.0, 2e6, E3, E5, y3, y5)
-    assert same(x3, y3) and same(x5, y5)
-    # a singular system raises as numba's does
+    return (w, 900.0, 4e4, A33, A55, B33, B55, A35, B35, 5e3, -300.0, -300.0, 2e6, E3, E5)
+"""
+
+
+def test_exp_e1_kernel_is_numbas_to_the_bit(numba_refs):
+    from seasheet.engine.bem2d import green
+
+    refs, cases = numba_refs
+    u = cases.kernel_points()
+    assert same(green.exp_e1(u, parallel=False), refs["e1"])
+    assert same(green.exp_e1(u, parallel=True), refs["e1"])
+
+
+def test_influence_assembly_is_numbas_to_the_bit(numba_refs, monkeypatch):
+    from seasheet.engine.bem2d import influence
+
+    refs, cases = numba_refs
+    prep, K = cases.assembly_case()
+    for threaded in (False, True):
+        monkeypatch.setattr(influence, "use_parallel", lambda t=threaded: t)
+        got = influence.assemble_fused(K, prep)
+        for g, name in zip(got["sym"] + got["anti"], ("Ss", "Ds", "Sa", "Da")):
+            assert same(g, refs[name]), (threaded, name)
+
+
+def test_stacked_matmul_and_grid_interpolation_are_numbas_to_the_bit(numba_refs):
+    from seasheet.engine.bem2d import grid
+    from seasheet.engine.farfield import kochin3d
+
+    refs, cases = numba_refs
+    assert same(kochin3d._stacked_matmul(*cases.matmul_case()), refs["mm"])
+    T, kg, K = cases.grid_case()
+    assert same(grid.interpolate({"sym": T}, kg, K)["sym"], refs["ws"])
+
+
+def test_formula_solve_is_numbas_to_the_bit(numba_refs):
+    from seasheet.engine.formulas import rao
+
+    refs, cases = numba_refs
+    w, m, i55, A33, A55, B33, B55, A35, B35, C33, C35, C53, C55, E3, E5 = cases.solve2_case()
+    x3, x5 = rao.heave_pitch_rao(w, m, i55, A33, A55, B33, B55, C33, C35, C53, C55, E3, E5, A35=A35, B35=B35)
+    assert same(x3, refs["x3"]) and same(x5, refs["x5"])
+    # a singular system raises as numba's does (ZeroDivisionError)
     with pytest.raises(ZeroDivisionError):
         rao.heave_pitch_rao(np.zeros(1), 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1j, 1j)
 

@@ -355,3 +355,27 @@ def test_solve_section_api_shapes_and_units():
     # a circle centred at O: n_4 = 0, so roll about O radiates nothing
     rc = engine.solve_section(engine.Section.semicircle(2.0, 24), 1.0)
     assert np.all(np.abs(rc.added_mass[2]) < 1e-12 * np.abs(rc.added_mass[1, 1]))
+
+
+def test_solves_on_a_helper_thread_give_the_same_bits(monkeypatch):
+    # issue 14: with a core to spare, _solve hands half the frequencies to a helper thread; every system is
+    # solved alone by the same LAPACK call, so the result is bit for bit the one-thread result
+    from seasheet.engine.bem2d import Section, solver
+
+    pn = Section.lewis(0.1, -0.05, 1.0, 16).panels()
+    K = np.geomspace(0.2, 20.0, 9)  # the high K use the interior free-surface rows (least squares)
+    beta = np.radians(np.linspace(0.0, 180.0, 9))
+    calls = []
+    real = solver._solve_one_thread
+    monkeypatch.setattr(solver, "_solve_one_thread", lambda *a: calls.append(a[0].shape[0]) or real(*a))
+    monkeypatch.setattr(solver, "_SPLIT_MIN", 0)
+    runs = {}
+    for threaded in (False, True):
+        monkeypatch.setattr(solver, "use_parallel", lambda t=threaded: t)
+        solver._PREPARED.clear()
+        calls.clear()
+        runs[threaded] = solve_batch(pn, K, k0=K, beta=beta)
+        runs[(threaded, "calls")] = len(calls)
+    assert runs[(True, "calls")] > runs[(False, "calls")]  # the threaded run did split its stacks
+    for name in ("phi", "phi7c", "phi7s", "added_mass", "damping", "kochin", "kochin7"):
+        assert np.array_equal(getattr(runs[True], name), getattr(runs[False], name)), name

@@ -57,7 +57,7 @@ import numpy as np
 from .. import constants
 from ..errors import Problems
 from . import grid as _grid
-from .influence import assemble_fused, rankine_segment, section_groups, wave_fc_fs, wave_geometry
+from .influence import assemble_fused, rankine_segment, section_groups, use_parallel, wave_fc_fs, wave_geometry
 from .kochin import diffraction_kochin, diffraction_sources, nsm_kochin, radiation_kochin
 
 IRREGULAR_CHOICES = ("remove", "keep")
@@ -220,11 +220,41 @@ class _Prepared:
         return out
 
 
-def _solve(S, A, v, least_squares):
-    """Solve A φ = S v (A = πI + D, (31)); S, A: (…, P, N); v: (…, N, r). Returns (…, N, r).
+_SPLIT_MIN = 200_000  # complex elements of S below which a chunk's solves stay on one thread
+_POOL = []
 
-    With P > N rows (interior free-surface points) in the least-squares sense (normal equations).
+
+def _helper():
+    """One helper thread for the solves (started on first use; numpy's matmul and solve release the GIL)."""
+    if not _POOL:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _POOL.append(ThreadPoolExecutor(1, thread_name_prefix="seasheet-solve"))
+    return _POOL[0]
+
+
+def _solve(S, A, v, least_squares):
+    """Solve A φ = S v (A = πI + D, (31)); S, A: (n, …, P, N); v: (n, …, N, r). Returns (n, …, N, r).
+
+    With P > N rows (interior free-surface points) in the least-squares sense (normal equations). On a
+    machine with a core to spare (influence.use_parallel) the second half of the n frequencies goes to a
+    helper thread: every system is still solved by itself, by the same LAPACK call, so the results are the
+    same bits as on one thread (tests/test_bem2d_identities.py), in about 0.55 of the time (benchmarks/profile.md).
     """
+    n = S.shape[0]
+    if n >= 2 and S.size >= _SPLIT_MIN and use_parallel():
+        h = n // 2
+        later = _helper().submit(_solve_one_thread, S[h:], A[h:], v[h:], least_squares)
+        try:
+            first = _solve_one_thread(S[:h], A[:h], v[:h], least_squares)
+        finally:
+            second = later.result()  # waits (and raises LinAlgError as the one-thread solve would)
+        return np.concatenate([first, second])
+    return _solve_one_thread(S, A, v, least_squares)
+
+
+def _solve_one_thread(S, A, v, least_squares):
+    """:func:`_solve` on the calling thread."""
     rhs = S @ v
     if least_squares:
         AH = np.conj(np.swapaxes(A, -1, -2))

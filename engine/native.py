@@ -100,3 +100,16 @@ def one_thread() -> None:
         import numba
 
         numba.set_num_threads(1)
+
+
+_HELPER = []
+
+
+def helper_thread():
+    """One helper thread for numpy work split in two when a core is free (the 2D solves, the far field's batches):
+    started on first use; numpy's matmul, solve and ufuncs and these kernels release the GIL while they run."""
+    if not _HELPER:
+        from concurrent.futures import ThreadPoolExecutor
+
+        _HELPER.append(ThreadPoolExecutor(1, thread_name_prefix="seasheet-helper"))
+    return _HELPER[0]

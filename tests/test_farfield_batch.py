@@ -87,3 +87,34 @@ def test_tail_terms_and_grid_are_per_condition_functions():
     M = tail_grid(n)
     assert np.all(M >= 2 * n + 1) and np.all(M <= 1.25 * (2 * n + 1) + 8)  # enough points, little waste
     assert np.all(np.diff(M) >= 0) and np.unique(M).size < 50  # few distinct grids: a batch groups cheaply
+
+
+def test_batches_on_a_helper_thread_give_the_same_bits(sweep, monkeypatch):
+    # issue 14: with a core to spare every other batch of conditions runs on a helper thread; each batch is the
+    # same computation wherever it runs, so the forces and the notes are bit for bit the one-thread ones
+    from seasheet.engine.farfield import steady
+
+    _, r = sweep
+    ki = r.kochin_inputs
+    assert np.asarray(ki.omega).size > steady._CHUNK  # more than one batch
+    from seasheet.engine import native
+
+    submitted = []
+
+    class Counting:  # the helper thread, counting what it is given
+        def submit(self, fn, *a):
+            submitted.append(a)
+            return native.helper_thread().submit(fn, *a)
+
+    monkeypatch.setattr(steady, "helper_thread", Counting)
+    got = {}
+    for threaded in (False, True):
+        monkeypatch.setattr(steady, "use_parallel", lambda t=threaded: t)
+        steady._CACHE.clear()  # computed afresh, not the cached forces of the other mode
+        got[threaded] = steady_forces_all(ki, r.rho)
+    assert submitted  # the threaded run did hand batches to the helper
+    for combo in got[False]:
+        one, two = got[False][combo], got[True][combo]
+        for name in ("added_resistance", "sway_force", "yaw_moment"):
+            assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), (combo, name)
+        assert one.notes == two.notes

@@ -54,7 +54,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .. import constants
+from .. import constants, native
 from ..errors import Problems
 from . import grid as _grid
 from .influence import assemble_fused, rankine_segment, section_groups, use_parallel, wave_fc_fs, wave_geometry
@@ -221,16 +221,6 @@ class _Prepared:
 
 
 _SPLIT_MIN = 200_000  # complex elements of S below which a chunk's solves stay on one thread
-_POOL = []
-
-
-def _helper():
-    """One helper thread for the solves (started on first use; numpy's matmul and solve release the GIL)."""
-    if not _POOL:
-        from concurrent.futures import ThreadPoolExecutor
-
-        _POOL.append(ThreadPoolExecutor(1, thread_name_prefix="seasheet-solve"))
-    return _POOL[0]
 
 
 def _solve(S, A, v, least_squares):
@@ -244,7 +234,7 @@ def _solve(S, A, v, least_squares):
     n = S.shape[0]
     if n >= 2 and S.size >= _SPLIT_MIN and use_parallel():
         h = n // 2
-        later = _helper().submit(_solve_one_thread, S[h:], A[h:], v[h:], least_squares)
+        later = native.helper_thread().submit(_solve_one_thread, S[h:], A[h:], v[h:], least_squares)
         try:
             first = _solve_one_thread(S[:h], A[:h], v[:h], least_squares)
         finally:

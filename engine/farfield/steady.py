@@ -13,8 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..bem2d.influence import use_parallel
 from ..constants import resolve
 from ..errors import InputError, Problems
+from ..native import helper_thread
 from .inputs import KochinInputs
 from .kochin3d import METHODS, MOTIONS, KochinEvaluator, check_choice, end_window, length_scale, strength_parts
 from .nodes import _layout, _Waves
@@ -336,7 +338,8 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
     sub_all = np.broadcast_to(sub_all, k_all.shape)
     used = wt_all != 0.0
     order_c = np.argsort(used.sum(axis=1), kind="stable")
-    for start in range(0, idx.size, _CHUNK):
+
+    def batch(start):  # conditions order_c[start:start + _CHUNK]: writes their rows of out
         loc = order_c[start:start + _CHUNK]  # positions within idx
         sel = idx[loc]
         w = _Waves(*(getattr(w_all, f)[sel] for f in ("K", "tau", "eps", "k0", "beta")))
@@ -371,6 +374,19 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
         out["R"][sel] = IR / (4 * np.pi * k0)  # (146)
         out["Y"][sel] = -IY / (4 * np.pi * k0)  # (147) gives −Ȳ
         out["N"][sel] = IN / (4 * np.pi * k0) - 0.5 * sb * np.real(Hp + cbK / k0 * H)  # (148)
+
+    starts = range(0, idx.size, _CHUNK)
+    if len(starts) > 1 and use_parallel():  # every other batch on the helper thread: the same bits
+        later = [helper_thread().submit(batch, st) for st in starts[1::2]]
+        try:
+            for st in starts[::2]:
+                batch(st)
+        finally:
+            for f in later:
+                f.result()
+    else:
+        for st in starts:
+            batch(st)
     return out, a
 
 

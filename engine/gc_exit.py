@@ -3,7 +3,7 @@
 Importing numba and loading one cached kernel leave about 120 000 objects that the cyclic garbage collector
 tracks (type registries, typing templates, LLVM wrappers) and that live until the process ends. The
 interpreter's finalisation runs full collections, and each walks all of them: a fresh process doing
-PDStrip's Wigley work spent 0.41-0.45 s in its exit (benchmarks/profile.md, "Exit").
+PDStrip's Wigley work spent 0.41-0.45 s in its exit (benchmarks/profile.md, "Round three").
 
 ``register()`` is called by the modules that import numba. Its handler runs after every atexit handler
 registered later (atexit is last in, first out), i.e. after the program's own: ``gc.collect()`` finalises

@@ -4,7 +4,7 @@ When the optional extension ``seasheet.engine._native`` was built at install (se
 OpenMP), the Green-function kernel, the fused influence assembly, the far field's stacked products, the grid
 mode's interpolation and the formula RAO's 2 × 2 solve run from it, and numba is never imported: a fresh
 process then skips numba's import, its first cache load and the scipy.linalg import numba makes for its BLAS
-check (benchmarks/profile.md, "Ahead-of-time kernels"), and a fresh install has no 20 s first compile.
+check (benchmarks/profile.md, "Round three"), and a fresh install has no 20 s first compile.
 Without it, the numba kernels of the same modules run, with the same results (tests/test_native.py holds
 both to the same bits). ``SEASHEET_KERNELS=numba`` in the environment asks for numba even when the extension
 is there.

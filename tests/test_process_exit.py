@@ -1,7 +1,7 @@
 """The exit handler of engine/gc_exit.py (issue 14): registered by the modules that import numba (the kernels
 used without engine/_native.c, or where it is asked for: engine/native.py); at exit it
 collects the garbage cycles first (their finalisers still run) and then freezes the survivors. Checked in
-fresh interpreters; the exit time itself is measured in benchmarks/profile.md ("Exit")."""
+fresh interpreters; the exit time itself is measured in benchmarks/profile.md ("Round three")."""
 
 from __future__ import annotations
 

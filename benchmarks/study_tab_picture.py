@@ -9,9 +9,6 @@ but ``--variants`` variants (default 12), run on the tab's default executor, the
 from __future__ import annotations
 
 import argparse
-import os
-import sys
-import tempfile
 
 
 def main(argv=None) -> int:
@@ -21,18 +18,11 @@ def main(argv=None) -> int:
     ap.add_argument("--size", default="1280x720")
     args = ap.parse_args(argv)
 
-    from PySide6.QtCore import QEventLoop, QSettings, QTimer
-    from PySide6.QtWidgets import QApplication
+    from PySide6.QtCore import QEventLoop, QTimer
 
-    from seasheet.gui.main_window import MainWindow
+    from seasheet.gui.screenshot import open_window
 
-    app = QApplication.instance() or QApplication([sys.argv[0]])
-    s = QSettings(os.path.join(tempfile.mkdtemp(), "shot.ini"), QSettings.IniFormat)
-    w = MainWindow(settings=s, confirm=lambda q: "discard")
-    W, H = (int(v) for v in args.size.split("x"))
-    w.resize(W, H)
-    w.show()
-    app.processEvents()
+    app, w = open_window(args.size)
     tab = w.study_tab
     names = [w.plot_tabs.tabText(i) for i in range(w.plot_tabs.count())]
     w.plot_tabs.setCurrentIndex(names.index("Study"))

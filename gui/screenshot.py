@@ -13,8 +13,25 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import tempfile
+
+
+def open_window(size: str):
+    """The application and the main window as ``seasheet`` opens them, at ``size`` ("WxH"), with its settings in a
+    temporary folder (the user's untouched) and every question answered "discard"; shown, events processed."""
+    from PySide6.QtCore import QSettings
+
+    from .app import application
+    from .main_window import MainWindow
+
+    app = application()
+    s = QSettings(os.path.join(tempfile.mkdtemp(), "shot.ini"), QSettings.IniFormat)
+    w = MainWindow(settings=s, confirm=lambda q: "discard")
+    W, H = (int(v) for v in size.split("x"))
+    w.resize(W, H)
+    w.show()
+    app.processEvents()
+    return app, w
 
 
 def main(argv=None) -> int:
@@ -36,18 +53,9 @@ def main(argv=None) -> int:
     ap.add_argument("--keels", metavar="L,B[,X]", help="type a pair of bilge keels on the Roll damping tab, m")
     args = ap.parse_args(argv)
 
-    from PySide6.QtCore import QEventLoop, QSettings, QTimer
-    from PySide6.QtWidgets import QApplication
+    from PySide6.QtCore import QEventLoop, QTimer
 
-    from .main_window import MainWindow
-
-    app = QApplication.instance() or QApplication([sys.argv[0]])
-    s = QSettings(os.path.join(tempfile.mkdtemp(), "shot.ini"), QSettings.IniFormat)
-    w = MainWindow(settings=s, confirm=lambda q: "discard")
-    W, H = (int(v) for v in args.size.split("x"))
-    w.resize(W, H)
-    w.show()
-    app.processEvents()
+    app, w = open_window(args.size)
     if args.example:
         w.load_example(args.example)
     if args.offsets:

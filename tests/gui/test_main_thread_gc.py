@@ -51,6 +51,10 @@ def test_install_is_once_per_process(qtbot):
     try:
         first = main_thread_gc.install(app)
         assert main_thread_gc.install(app) is first and not gc.isenabled()
+        # every window process gets it through gui.app.application (run_gui, the screenshot scripts)
+        from seasheet.gui.app import application
+
+        assert application() is app and main_thread_gc._INSTALLED == [first]
     finally:
         main_thread_gc.uninstall()
     assert gc.isenabled()

@@ -28,6 +28,23 @@ def collect_on_the_gui_thread():
 
 
 @pytest.fixture
+def spy_threads(monkeypatch):
+    """``spy(obj, name, calls)``: replace ``obj.name`` by a wrapper that appends the calling thread to ``calls``."""
+    import threading
+
+    def spy(obj, name, calls):
+        real = getattr(obj, name)
+
+        def wrapper(*a, **kw):
+            calls.append(threading.current_thread())
+            return real(*a, **kw)
+
+        monkeypatch.setattr(obj, name, wrapper)
+
+    return spy
+
+
+@pytest.fixture
 def settings(tmp_path):
     s = QSettings(str(tmp_path / "seasheet-test.ini"), QSettings.IniFormat)
     yield s

@@ -15,25 +15,15 @@ from seasheet.gui import bridge, import_job
 RES = Path(__file__).resolve().parents[2] / "resources"
 
 
-def _spy_threads(monkeypatch, obj, name, calls):
-    real = getattr(obj, name)
-
-    def spy(*a, **kw):
-        calls.append(threading.current_thread())
-        return real(*a, **kw)
-
-    monkeypatch.setattr(obj, name, spy)
-
-
 def _import_through_the_menu(window, qtbot, path):
     window.ask_path = lambda *a: str(path)
     with qtbot.waitSignal(window.import_signals.import_stopped, timeout=60000):
         window.import_offsets_dialog()
 
 
-def test_the_s175_file_is_read_in_the_worker_and_taken_on_the_gui_thread(window, qtbot, monkeypatch, s175_path):
+def test_the_s175_file_is_read_in_the_worker_and_taken_on_the_gui_thread(window, qtbot, monkeypatch, spy_threads, s175_path):
     loads, takes, ready = [], [], []
-    _spy_threads(monkeypatch, bridge, "load_hull", loads)
+    spy_threads(bridge, "load_hull", loads)
     real_take = window._take_import
 
     def take(imp, reread):
@@ -66,7 +56,7 @@ def test_the_menu_import_emits_the_hull_it_took(window, qtbot):
 
 
 @pytest.mark.parametrize("answer, x_positive", [("reverse", "aft"), ("keep", "forward"), ("cancel", None)])
-def test_a_reversed_hull_is_asked_about_and_read_again_in_the_worker(window, qtbot, monkeypatch, answers, tmp_path,
+def test_a_reversed_hull_is_asked_about_and_read_again_in_the_worker(window, qtbot, monkeypatch, spy_threads, answers, tmp_path,
                                                                      answer, x_positive):
     # resources/s175_offsets.csv without its "POSITIVE AFT" header line: read forward, the bulb is at the
     # stern, so the import asks (issue 12 item 9); "reverse" reads the file again, in the worker
@@ -75,7 +65,7 @@ def test_a_reversed_hull_is_asked_about_and_read_again_in_the_worker(window, qtb
     path = tmp_path / "ship.csv"
     path.write_text("# Lpp=175 m, T=9.5 m\n" + "\n".join(rows) + "\n", encoding="utf-8")
     loads = []
-    _spy_threads(monkeypatch, bridge, "load_hull", loads)
+    spy_threads(bridge, "load_hull", loads)
     answers.queue.append(answer)
     before = window.hull
     stopped = []

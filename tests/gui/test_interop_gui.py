@@ -27,16 +27,6 @@ def test_the_file_menu_offers_the_interop_actions(window):
         assert window.actions[key].text() in texts
 
 
-def _spy_threads(monkeypatch, obj, name, calls):
-    real = getattr(obj, name)
-
-    def spy(*a, **kw):
-        calls.append(threading.current_thread())
-        return real(*a, **kw)
-
-    monkeypatch.setattr(obj, name, spy)
-
-
 def _mesh_through_the_menu(window, qtbot, path, options):
     window.ask_path = lambda *a: str(path)
     window.ask_mesh_options = lambda p: options
@@ -44,9 +34,9 @@ def _mesh_through_the_menu(window, qtbot, path, options):
         window.import_mesh_dialog()
 
 
-def test_import_a_mesh_through_the_dialogs_reads_it_in_the_worker(window, qtbot, monkeypatch, wigley_stl):
+def test_import_a_mesh_through_the_dialogs_reads_it_in_the_worker(window, qtbot, monkeypatch, spy_threads, wigley_stl):
     loads, takes, ready = [], [], []
-    _spy_threads(monkeypatch, bridge, "load_hull", loads)
+    spy_threads(bridge, "load_hull", loads)
     real_take = window._take_mesh
 
     def take(imp):
@@ -103,14 +93,14 @@ def _export_through_the_menu(window, qtbot, kind, path):
         window.export_interop_dialog(kind)
 
 
-def test_export_wamit_and_orcaflex_from_the_last_run_in_the_worker(window, qtbot, monkeypatch, tmp_path):
+def test_export_wamit_and_orcaflex_from_the_last_run_in_the_worker(window, qtbot, monkeypatch, spy_threads, tmp_path):
     window.ask_path = lambda *a: str(tmp_path / "none.yml")
     window.export_interop_dialog("orcaflex")  # no run yet: said, nothing written, nothing started
     assert not (tmp_path / "none.yml").exists() and "a finished strip run" in window.status.toolTip()
     _small_run(window)
     writes = []
-    _spy_threads(monkeypatch, bridge, "write_wamit", writes)
-    _spy_threads(monkeypatch, bridge, "write_orcaflex", writes)
+    spy_threads(bridge, "write_wamit", writes)
+    spy_threads(bridge, "write_orcaflex", writes)
     _export_through_the_menu(window, qtbot, "wamit", tmp_path / "w.1")  # a chosen .1 file names the prefix
     assert sorted(p.name for p in tmp_path.glob("w.*")) == ["w.1", "w.3", "w.4", "w.conventions.txt"]
     assert {r[1] for r in read_wamit_34(tmp_path / "w.4")} == {180.0, 270.0}

@@ -175,7 +175,33 @@ class GridViews:
         return self._a["failed"].copy()
 
 
-class StripResult(GridViews):
+class CoefficientViews(GridViews):
+    """The coefficient arrays both results carry under the same names (StripResult, PanelResult): they need
+    ``_a`` with 'added_mass', 'damping', 'froude_krylov' and ``_restoring`` besides GridViews' own."""
+
+    @property
+    def added_mass(self) -> np.ndarray:
+        """Added mass about G, real (…, 6, 6): the strip sums of seed 001 (57)-(63) moved to G (to_g.py), or the
+        3D solve's."""
+        return self._a["added_mass"].copy()
+
+    @property
+    def damping(self) -> np.ndarray:
+        """Wave damping about G, real (…, 6, 6)."""
+        return self._a["damping"].copy()
+
+    @property
+    def restoring(self) -> np.ndarray:
+        """Hydrostatic restoring about G, real (6, 6), seed 001 (84), (103) (the 3D column uses the strip's)."""
+        return self._restoring.copy()
+
+    @property
+    def froude_krylov(self) -> np.ndarray:
+        """Froude-Krylov force about G, complex (…, 6): seed 001 (65)-(68), (99) on the strips, or on the 3D mesh."""
+        return self._a["froude_krylov"].copy()
+
+
+class StripResult(CoefficientViews):
     """The result of :func:`engine.solve_strip`; see the module docstring for conventions.
 
     Parameters
@@ -228,7 +254,8 @@ class StripResult(GridViews):
         self._kochin_inputs = None
         self._parts = ()  # the runs a concat_results joined: their steady forces are joined, not recomputed
 
-    # --- the grid (GridViews gives grid, shape, froude, headings, wavelengths, ω, ω_e, speed, notes, failures)
+    # --- the grid (GridViews gives grid, shape, froude, headings, wavelengths, ω, ω_e, speed, notes, failures;
+    # CoefficientViews added_mass, damping, restoring, froude_krylov)
     @property
     def encounter_region(self) -> np.ndarray:
         """Note 1's region per condition: 'head', 'beam', 'I', 'II', 'III' or 'zero'."""
@@ -248,16 +275,6 @@ class StripResult(GridViews):
         return "" if about == "G" else "_o"
 
     @property
-    def added_mass(self) -> np.ndarray:
-        """Added mass about G, real (…, 6, 6), seed 001 (57)-(63) moved to G (to_g.py)."""
-        return self._a["added_mass"].copy()
-
-    @property
-    def damping(self) -> np.ndarray:
-        """Wave damping about G, real (…, 6, 6)."""
-        return self._a["damping"].copy()
-
-    @property
     def added_mass_o(self) -> np.ndarray:
         """Added mass about O (midship, waterline)."""
         return self._a["added_mass_o"].copy()
@@ -266,16 +283,6 @@ class StripResult(GridViews):
     def damping_o(self) -> np.ndarray:
         """Wave damping about O."""
         return self._a["damping_o"].copy()
-
-    @property
-    def restoring(self) -> np.ndarray:
-        """Hydrostatic restoring about G, real (6, 6), seed 001 (84), (103)."""
-        return self._restoring.copy()
-
-    @property
-    def froude_krylov(self) -> np.ndarray:
-        """Froude-Krylov force about G, complex (…, 6), seed 001 (65)-(68), (99)."""
-        return self._a["froude_krylov"].copy()
 
     def froude_krylov_about(self, about="G") -> np.ndarray:
         """Froude-Krylov force about G or O (midship, waterline)."""

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InputError
-from ..results import GridViews
+from ..results import CoefficientViews
 from ..variables import DOF
 
 METHODS = ("exact",)
@@ -19,7 +19,7 @@ _ARRAYS = {"added_mass": (6, 6), "damping": (6, 6), "froude_krylov": (6,), "scat
            "rao": (6,), "drift_surge": (), "failed": ()}
 
 
-class PanelResult(GridViews):
+class PanelResult(CoefficientViews):
     """The result of :func:`engine.solve_3d` (module docstring).
 
     Parameters
@@ -58,38 +58,18 @@ class PanelResult(GridViews):
         self._notes = tuple(notes)
         self._failures = tuple(sorted((tuple(int(v) for v in i), str(r)) for i, r in failures))
 
-    # --- the grid: GridViews (engine/results.py), as StripResult ------------------------------
+    # --- the grid and added_mass, damping, restoring, froude_krylov: CoefficientViews (engine/results.py) ---
 
-    # --- coefficients, forces and motions (StripResult's names) -------------------------------
+    # --- the rest of the forces and motions (StripResult's names) ---------------------------------
     @staticmethod
     def _method(method):
         if method not in METHODS:
             raise InputError.single("method", method, "'exact' (the 3D solves the diffraction problem directly)")
 
     @property
-    def added_mass(self) -> np.ndarray:
-        """Added mass about G, real (…, 6, 6)."""
-        return self._a["added_mass"].copy()
-
-    @property
-    def damping(self) -> np.ndarray:
-        """Wave damping about G, real (…, 6, 6)."""
-        return self._a["damping"].copy()
-
-    @property
-    def restoring(self) -> np.ndarray:
-        """Hydrostatic restoring about G, real (6, 6): the strip side's (seed 001 (84), (103))."""
-        return self._restoring.copy()
-
-    @property
     def mass_matrix(self) -> np.ndarray:
         """Rigid-body mass matrix about G, (6, 6), seed 001 (112)."""
         return self._mass_matrix.copy()
-
-    @property
-    def froude_krylov(self) -> np.ndarray:
-        """Froude-Krylov force about G, complex (…, 6), on the 3D mesh."""
-        return self._a["froude_krylov"].copy()
 
     def exciting(self, method="exact") -> np.ndarray:
         """Total wave exciting force about G (Froude-Krylov + diffraction), complex (…, 6)."""

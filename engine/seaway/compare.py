@@ -70,6 +70,12 @@ def compare_sides(strip_result, formula_result, spectrum, *, criteria=None, scat
     kw = {"spreading": spreading, "points": points, "n_omega": n_omega}
     s = seaway(strip_result, spectrum, method=method, **kw)
     f = seaway(formula_result, spectrum, ar_method=ar_method, **kw)
+    return compare_results(s, f, criteria=criteria, scatter=scatter, spreading=spreading)
+
+
+def compare_results(s, f, *, criteria=None, scatter=None, spreading=None) -> SeawayComparison:
+    """:func:`compare_sides` from the two sides' SeawayResults already computed (strip ``s``, formula ``f``)."""
+    points = criteria.points if criteria is not None else ()
     q = {}
     for name in ("heave", "pitch"):
         q[f"significant {name}"] = SideBySide(f"significant {name} (4√m0)", s.unit(name), f.significant(name),

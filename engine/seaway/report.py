@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .analysis import seaway
-from .compare import compare_sides
+from .compare import compare_results
 from .operability import operability
 
 FORMAT = "seasheet-seaway"
@@ -70,8 +70,7 @@ def build_report(spectrum, *, strip=None, formula=None, criteria=None, scatter=N
     f = seaway(formula, spectrum, ar_method=ar_method, **kw) if formula is not None else None
     cmp = None
     if s is not None and f is not None:
-        cmp = compare_sides(strip, formula, spectrum, criteria=criteria, scatter=scatter, spreading=spreading,
-                            method=method, ar_method=ar_method)
+        cmp = compare_results(s, f, criteria=criteria, scatter=scatter, spreading=spreading)  # the sides above
         os_, of = cmp.operability_strip, cmp.operability_formula
     else:
         os_ = operability(s, scatter, criteria, spreading=spreading) if (s is not None and scatter is not None) else None

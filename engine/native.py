@@ -21,6 +21,7 @@ import threading
 
 _LIB = None
 _TRIED = False
+_OPENMP = None
 _LOCAL = threading.local()
 
 _d = ctypes.c_double
@@ -83,8 +84,39 @@ def max_threads() -> int:
                 break
         else:
             n = os.cpu_count() or 1
-    so = lib()
-    return n if so is not None and so.seasheet_has_openmp() else 1
+    return n if _openmp() else 1
+
+
+def _openmp() -> bool:
+    """True when the compiled kernels are in use and were built with OpenMP (asked once)."""
+    global _OPENMP
+    if _OPENMP is None:
+        so = lib()
+        _OPENMP = bool(so is not None and so.seasheet_has_openmp())
+    return _OPENMP
+
+
+def spare_core() -> bool:
+    """True when the calling thread may use a second thread: at least two kernel threads allowed (max_threads,
+    or numba's count where its kernels run) and a machine that is not already busy. The one rule the threaded
+    assembly, the solves' and the far field's helper thread follow.
+
+    On a loaded machine (1-minute load average at or above the CPU count) a threaded kernel waits for
+    descheduled threads and its idle workers spin against the main thread: measured 0.85-0.99 s wall
+    against 0.32 s single-threaded for the assembly benchmark at load 5 on 2 CPUs (benchmarks/bem2d.md).
+    """
+    if available():
+        if max_threads() < 2:
+            return False
+    else:
+        import numba
+
+        if numba.get_num_threads() < 2:
+            return False
+    try:
+        return os.getloadavg()[0] < (os.cpu_count() or 1) - 0.5
+    except (AttributeError, OSError):  # no load average (Windows): assume a free machine
+        return True
 
 
 def set_threads(n: int) -> None:

@@ -115,26 +115,9 @@ _HAVE_FUSED = _fused_available()
 
 
 def use_parallel():
-    """Threaded assembly only with at least two numba threads and a machine that is not already busy.
-
-    On a loaded machine (1-minute load average at or above the CPU count) the threaded kernel waits for
-    descheduled threads and its idle workers spin against the main thread: measured 0.85-0.99 s wall
-    against 0.32 s single-threaded for the benchmark at load 5 on 2 CPUs (benchmarks/bem2d.md).
-    """
-    import os
-
-    if native.available():
-        if native.max_threads() < 2:
-            return False
-    else:
-        import numba
-
-        if numba.get_num_threads() < 2:
-            return False
-    try:
-        return os.getloadavg()[0] < (os.cpu_count() or 1) - 0.5
-    except (AttributeError, OSError):  # no load average (Windows): assume a free machine
-        return True
+    """Threaded assembly: engine.native.spare_core (at least two kernel threads and a machine not already busy).
+    A name of its own here so that the assembly's choice can be set apart from the others' in tests."""
+    return native.spare_core()
 
 
 def solver_cache_cold() -> bool:

@@ -56,8 +56,9 @@ import numpy as np
 
 from .. import constants, native
 from ..errors import Problems
+from ..native import spare_core as use_parallel
 from . import grid as _grid
-from .influence import assemble_fused, rankine_segment, section_groups, use_parallel, wave_fc_fs, wave_geometry
+from .influence import assemble_fused, rankine_segment, section_groups, wave_fc_fs, wave_geometry
 from .kochin import diffraction_kochin, diffraction_sources, nsm_kochin, radiation_kochin
 
 IRREGULAR_CHOICES = ("remove", "keep")
@@ -227,7 +228,7 @@ def _solve(S, A, v, least_squares):
     """Solve A φ = S v (A = πI + D, (31)); S, A: (n, …, P, N); v: (n, …, N, r). Returns (n, …, N, r).
 
     With P > N rows (interior free-surface points) in the least-squares sense (normal equations). On a
-    machine with a core to spare (influence.use_parallel) the second half of the n frequencies goes to a
+    machine with a core to spare (engine.native.spare_core) the second half of the n frequencies goes to a
     helper thread: every system is still solved by itself, by the same LAPACK call, so the results are the
     same bits as on one thread (tests/test_bem2d_identities.py), in about 0.55 of the time (benchmarks/profile.md).
     """

@@ -13,10 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bem2d.influence import use_parallel
 from ..constants import resolve
 from ..errors import InputError, Problems
 from ..native import helper_thread
+from ..native import spare_core as use_parallel
 from .inputs import KochinInputs
 from .kochin3d import METHODS, MOTIONS, KochinEvaluator, check_choice, end_window, length_scale, strength_parts
 from .nodes import _layout, _Waves

@@ -435,6 +435,9 @@ class StripResult(CoefficientViews):
         notes = list(self._notes)
         failures = [f"{i}: {r}" for i, r in self._failures]
         if steady:
+            from .farfield.of_strip import evaluate_all
+
+            evaluate_all(self, options)  # the four together: one pass over the k-nodes
             for name in ("added_resistance", "sway_force", "yaw_moment"):
                 arrays[name] = np.full(self.shape + (3, 2), np.nan)
             for im, m in enumerate(STEADY_METHODS):

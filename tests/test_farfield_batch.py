@@ -118,3 +118,30 @@ def test_batches_on_a_helper_thread_give_the_same_bits(sweep, monkeypatch):
         for name in ("added_resistance", "sway_force", "yaw_moment"):
             assert np.array_equal(getattr(one, name), getattr(two, name), equal_nan=True), (combo, name)
         assert one.notes == two.notes
+
+
+def test_a_combination_alone_agrees_with_the_four_together(sweep, monkeypatch):
+    # issue 14: steady_forces evaluates only the (method, motion) asked for (the node layout and the tails'
+    # grid are shared); each combination alone is its value among all four to round-off, and what is
+    # evaluated first stays (the cache never changes a value already handed out)
+    from seasheet.engine.farfield import steady
+
+    name, r = sweep
+    ki = r.kochin_inputs
+    steady._CACHE.clear()
+    together = steady_forces_all(ki, r.rho)
+    asked = []
+    real = steady._evaluate
+    monkeypatch.setattr(steady, "_evaluate", lambda plan, combos: asked.append(combos) or real(plan, combos))
+    for combo in steady.COMBOS:
+        steady._CACHE.clear()
+        alone = steady.steady_forces(ki, *combo, rho=r.rho)
+        for f in ("added_resistance", "sway_force", "yaw_moment"):
+            a, b = getattr(alone, f), getattr(together[combo], f)
+            scale = np.nanmax(np.abs(b))
+            np.testing.assert_allclose(a, b, rtol=0, atol=1e-13 * scale, equal_nan=True, err_msg=f"{name} {combo} {f}")
+        assert alone.notes == together[combo].notes
+        again = steady_forces_all(ki, r.rho)[combo]  # the other three are added; this one is kept as it was
+        assert np.array_equal(again.added_resistance, alone.added_resistance, equal_nan=True)
+    # each time: the one asked for alone, then the other three together
+    assert asked == [x for c in steady.COMBOS for x in ((c,), tuple(o for o in steady.COMBOS if o != c))]

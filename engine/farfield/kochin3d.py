@@ -99,12 +99,32 @@ class KochinEvaluator:
         y = np.stack([Q, M, ix * Q, ix * M], axis=-2)  # (…, 4, n_x)
         return self.panels.coefficients(y)
 
-    def evaluate(self, coef, k):
+    def switch(self, coef):
+        """k_sw (n_cond,): below it :meth:`evaluate` uses the per-panel moments; coef (n_cond, …, 4, P, 3).
+
+        The panel-end form's round-off is ≈ 2e-16 (Σ|D2|/|k|³ + Σ|D1|/k²) against the result's scale
+        Σ|c0|·H; k_sw keeps it below ~1e-13, taken over every function in ``coef``.
+        """
+        cf = coef.reshape(coef.shape[0], -1, self.panels.H.size, 3)  # (n, F, P, 3)
+        return self._switch(cf, self.panels.jumps(cf))
+
+    def _switch(self, cf, D):
+        pan = self.panels
+        scale = np.einsum("nfp,p->nf", np.abs(cf[..., 0]), pan.H).max(axis=1)  # (n,)
+        d2 = np.abs(D[..., 2]).sum(axis=-1).max(axis=1)
+        d1 = np.abs(D[..., 1]).sum(axis=-1).max(axis=1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            k_sw = np.maximum((2.2e-3 * d2 / scale) ** (1 / 3), (2.2e-3 * d1 / scale) ** 0.5)  # 2.2e-16 / 1e-13
+        return np.where(np.isfinite(k_sw), np.minimum(k_sw, SMALL_KH / pan.H.min()), SMALL_KH / pan.H.min())
+
+    def evaluate(self, coef, k, k_sw=None):
         """[C, Ŝ, C', Ŝ'] at k: coef (n_cond, …, 4, P, 3), k (n_cond, n_k) → (n_cond, …, 4, n_k).
 
         The panel-end form of :meth:`Panels.jumps` (one exponential per panel end and a matrix product)
         is used except at |k| < k_sw, where its 1/k³ terms would cancel to more than ~1e-13 of the
-        result: there the per-panel moments with their Taylor branch (A.12)-(A.16).
+        result: there the per-panel moments with their Taylor branch (A.12)-(A.16). ``k_sw`` (n_cond,):
+        :meth:`switch` of a larger set of coefficients that this is a part of (None: of ``coef``), so that
+        a part evaluates to the same bits as it does within the whole.
         """
         pan = self.panels
         n, n_k = k.shape
@@ -112,13 +132,8 @@ class KochinEvaluator:
         cf = coef.reshape(n, -1, pan.H.size, 3)  # (n, F, P, 3)
         F = cf.shape[1]
         D = pan.jumps(cf)  # (n, F, n_b, 3)
-        # round-off of the panel-end form ≈ 2e-16 (Σ|D2|/|k|³ + Σ|D1|/k²); the result's scale ≈ Σ|c0|·H
-        scale = np.einsum("nfp,p->nf", np.abs(cf[..., 0]), pan.H).max(axis=1)  # (n,)
-        d2 = np.abs(D[..., 2]).sum(axis=-1).max(axis=1)
-        d1 = np.abs(D[..., 1]).sum(axis=-1).max(axis=1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            k_sw = np.maximum((2.2e-3 * d2 / scale) ** (1 / 3), (2.2e-3 * d1 / scale) ** 0.5)  # 2.2e-16 / 1e-13
-        k_sw = np.where(np.isfinite(k_sw), np.minimum(k_sw, SMALL_KH / pan.H.min()), SMALL_KH / pan.H.min())
+        if k_sw is None:
+            k_sw = self._switch(cf, D)
         small = np.abs(k) < k_sw[:, None]  # (n, n_k)
         ks = np.where(small, 1.0, k)
         E = _exp_grid(ks, pan.boundaries)  # (n, n_b, n_k)

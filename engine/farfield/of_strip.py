@@ -11,7 +11,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..results import MOTIONS, STEADY_METHODS, SteadyResult
-from .steady import LAMBDA_MIN, FarFieldOptions
+from .steady import LAMBDA_MIN, FarFieldOptions, steady_forces_all
 
 _NAMES = ("added_resistance", "sway_force", "yaw_moment")
 
@@ -44,6 +44,17 @@ def strip_steady(result, method="exact", motion="free", options=None) -> SteadyR
     for n in ("sway_force", "yaw_moment"):
         vals[n] = np.where(sym & np.isfinite(vals[n]), 0.0, vals[n])
     return SteadyResult(method=method, motion=motion, notes=notes, failures=_failures(result, vals), **vals)
+
+
+def evaluate_all(result, options=None) -> None:
+    """Evaluate all four (method, motion) of ``result`` in one pass over the far field's k-nodes, ahead of a
+    reader that takes them one by one (the labelled arrays, the report): :func:`strip_steady` alone evaluates
+    only the combination asked for. Invalid options are left for :func:`strip_steady` to report."""
+    if result.parts:
+        for p in result.parts:
+            evaluate_all(p, options)
+    elif options is None or isinstance(options, FarFieldOptions):
+        steady_forces_all(result.kochin_inputs, result.rho, options)
 
 
 def _failures(result, vals) -> tuple:

@@ -264,7 +264,8 @@ def _brackets(kf, w: _Waves, k, s, wt, sub, tails_lo, tails_hi, use_tail):
 
 
 def _compute(inputs: KochinInputs, opts: FarFieldOptions):
-    """Non-dimensional (146)-(148) for all four (method, motion) combinations: dict of (n_cond,) arrays."""
+    """The far field of one set of inputs and options, up to its k-nodes and tails: a :class:`_Plan`, which
+    evaluates (146)-(148) for the (method, motion) combinations asked of it (:meth:`_Plan.fill`)."""
     a = length_scale(inputs)
     x_nd = np.asarray(inputs.x, dtype=float) / a
     n = np.asarray(inputs.omega).size
@@ -300,7 +301,6 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
     too_short = np.asarray(inputs.k0, dtype=float) * float(inputs.L) > 2 * np.pi / LAMBDA_MIN
     ok &= ~too_short
     w_all = _Waves(K=omega**2 / g * a, tau=U * omega / g, eps=U**2 / (g * a), k0=inputs.k0 * a, beta=beta)
-    ev = KochinEvaluator(x_nd)
     out = {key: np.full((n, len(COMBOS)), np.nan) for key in ("R", "Y", "N")}
     notes = []
     for mask, why in ((np.asarray(inputs.failed, dtype=bool), "failed in the strip run"),
@@ -325,19 +325,63 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
     speed = ok & (U > 0)  # at U = 0 the semi-infinite ranges carry nothing: every treatment but taper agrees
     notes.extend(_end_notes(opts, open_end & speed, cut & speed, ok))
     out["notes"] = tuple(notes)
+    plan = _Plan(out=out, a=a, done=set())
     idx = np.flatnonzero(ok)
     if idx.size == 0:
-        return out, a
+        plan.done.update(COMBOS)
+        return plan
     w_ok = _Waves(*(getattr(w_all, f)[idx] for f in ("K", "tau", "eps", "k0", "beta")))
     k_far = min(K_FAR_PER_SPACING * np.pi / float(np.min(np.diff(x_nd))), K_FAR_MAX)
     # all nodes once; conditions sorted by their number of used nodes and the used nodes gathered to
     # the front, so that a batch evaluates (almost) only nodes that carry weight
     k_all, wt_all, s_all, sub_all, nu_all = _layout(w_ok, opts, k_far, cut[idx])
-    # the Fourier tails of every condition with its own number of terms and θ grid (never the batch's)
-    tails_all = _tails(ev.panels, nu_all, Dq[idx], Dm[idx], Rq[idx], Rm[idx], ell[idx], meth, free, opts)
-    sub_all = np.broadcast_to(sub_all, k_all.shape)
     used = wt_all != 0.0
-    order_c = np.argsort(used.sum(axis=1), kind="stable")
+    plan.__dict__.update(
+        opts=opts, ev=KochinEvaluator(x_nd), idx=idx, w_all=w_all, ell=ell, strengths=(Dq, Dm, Rq, Rm),
+        nodes=(k_all, wt_all, s_all, np.broadcast_to(sub_all, k_all.shape), nu_all), used=used,
+        order=np.argsort(used.sum(axis=1), kind="stable"))
+    return plan
+
+
+@dataclass(eq=False)
+class _Plan:
+    """One far field's state, shared by its four (method, motion) combinations; :meth:`fill` evaluates
+    the combinations not yet in ``out`` (columns in the order of COMBOS).
+
+    A combination evaluated alone agrees with its value among all four to round-off (measured ≤ 1e-15 of
+    its peak): every step is elementwise in the combination or sums over nodes, Fourier terms or stations
+    only, and the evaluator's small-|k| switch is taken over both methods' strengths as when all four are
+    evaluated together; but numpy's complex products take a vectorised or a scalar loop by array size and
+    aliasing, so the last bits can differ (tests/test_farfield_batch.py; docs/farfield.md, "Batch
+    independence"). Whatever is evaluated first is kept: a result's values do not change as more is read.
+    """
+
+    out: dict
+    a: float
+    done: set
+
+    def fill(self, combos):
+        """Evaluate the combinations of ``combos`` not yet done; returns ``(out, a)``."""
+        todo = tuple(c for c in COMBOS if c in combos and c not in self.done)
+        if todo:
+            _evaluate(self, todo)
+            self.done.update(todo)
+        return self.out, self.a
+
+
+def _evaluate(plan: _Plan, combos):
+    """Fill ``plan.out``'s columns of ``combos`` (a sub-tuple of COMBOS): (146)-(148) over every range."""
+    opts, ev, idx, w_all, ell, out = plan.opts, plan.ev, plan.idx, plan.w_all, plan.ell, plan.out
+    Dq, Dm, Rq, Rm = plan.strengths
+    k_all, wt_all, s_all, sub_all, nu_all = plan.nodes
+    used, order_c = plan.used, plan.order
+    cols = [COMBOS.index(c) for c in combos]
+    methods = [i for i, m in enumerate(METHODS) if any(c[0] == m for c in combos)]
+    free = np.array([mo == "free" for _, mo in combos])
+    meth = np.array([methods.index(METHODS.index(m)) for m, _ in combos])  # into the evaluated methods
+    meth_all = np.array([METHODS.index(m) for m, _ in combos])  # into both methods
+    # the Fourier tails of every condition with its own number of terms and θ grid (never the batch's)
+    tails_all = _tails(ev.panels, nu_all, Dq[idx], Dm[idx], Rq[idx], Rm[idx], ell[idx], meth_all, free, opts)
 
     def batch(start):  # conditions order_c[start:start + _CHUNK]: writes their rows of out
         loc = order_c[start:start + _CHUNK]  # positions within idx
@@ -354,16 +398,18 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
         nu = nu_all[loc]
         coef_d = ev.coefficients(Dq[sel], Dm[sel])  # (n, 2 methods, 4 funcs, P, 3)
         coef_r = ev.coefficients(Rq[sel], Rm[sel])
+        sw_d, sw_r = ev.switch(coef_d), ev.switch(coef_r)  # over both methods, as when all are evaluated
+        coef_d, coef_r = coef_d[:, methods], coef_r[:, methods]
         el = ell[sel][:, None]
         kH = (w.k0 * np.cos(w.beta))[:, None]
 
-        def kochin(kk):  # [C, Ŝ, C′, Ŝ′] of the four combinations at kk: (n, 4 combos, 4 funcs, n_k)
-            d = ev.evaluate(coef_d, kk + el)  # diffraction: σ7, μ7 under e^{i(k+ℓ)x}
-            r = ev.evaluate(coef_r, kk)
+        def kochin(kk):  # [C, Ŝ, C′, Ŝ′] of the combinations at kk: (n, combos, 4 funcs, n_k)
+            d = ev.evaluate(coef_d, kk + el, sw_d)  # diffraction: σ7, μ7 under e^{i(k+ℓ)x}
+            r = ev.evaluate(coef_r, kk, sw_r)
             return d[:, meth] + np.where(free[None, :, None, None], r[:, meth], 0.0)
 
         kf = kochin(k)
-        hf = kochin(kH)[..., 0]  # (n, 4, 4) at k = k0 cos β (151)
+        hf = kochin(kH)[..., 0]  # (n, combos, 4) at k = k0 cos β (151)
         tails = [{key: v[loc] for key, v in t.items()} for t in tails_all]
         IR, IY, IN = _brackets(kf, w, k, s, wt, sub, tails[0], tails[1], np.isfinite(nu))
         k0 = w.k0[:, None]
@@ -371,9 +417,10 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
         cbK = (w.tau + w.k0 * np.cos(w.beta) * w.eps)[:, None]
         H = hf[:, :, 0] + 1j * sb * hf[:, :, 1]  # (151)
         Hp = hf[:, :, 2] + 1j * sb * hf[:, :, 3]
-        out["R"][sel] = IR / (4 * np.pi * k0)  # (146)
-        out["Y"][sel] = -IY / (4 * np.pi * k0)  # (147) gives −Ȳ
-        out["N"][sel] = IN / (4 * np.pi * k0) - 0.5 * sb * np.real(Hp + cbK / k0 * H)  # (148)
+        rows = np.ix_(sel, cols)
+        out["R"][rows] = IR / (4 * np.pi * k0)  # (146)
+        out["Y"][rows] = -IY / (4 * np.pi * k0)  # (147) gives −Ȳ
+        out["N"][rows] = IN / (4 * np.pi * k0) - 0.5 * sb * np.real(Hp + cbK / k0 * H)  # (148)
 
     starts = range(0, idx.size, _CHUNK)
     if len(starts) > 1 and use_parallel():  # every other batch on the helper thread: the same bits
@@ -387,7 +434,6 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
     else:
         for st in starts:
             batch(st)
-    return out, a
 
 
 def _which(mask, ok):
@@ -434,10 +480,11 @@ def _tails(panels, nu, Dq, Dm, Rq, Rm, ell, meth, free, opts: FarFieldOptions):
     number of terms (:func:`tail_terms`, the coefficients beyond it are exactly zero) and each condition its
     own θ grid (:func:`tail_grid`): conditions are grouped by grid, so a condition's value does not depend
     on the other conditions of the run (with open ends the tails do not converge in the number of terms).
-    Returns two dicts (ranges 1 and 4/2) of (n, 4 combos) arrays, zero where there is no tail.
+    Returns two dicts (ranges 1 and 4/2) of (n, combos) arrays (the combinations of meth, free), zero where there
+    is no tail.
     """
     n = nu.shape[0]
-    out = [{key: np.zeros((n, len(COMBOS))) for key in _TAIL_KEYS} for _ in range(2)]
+    out = [{key: np.zeros((n, len(meth))) for key in _TAIL_KEYS} for _ in range(2)]
     terms = tail_terms(opts.n_fourier, nu)  # (n, 2), 0 where no tail
     has = np.any(terms > 0, axis=1)
     grid = np.where(has, tail_grid(terms.max(axis=1)), 0)  # (n,)
@@ -479,17 +526,29 @@ _CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 def steady_forces_all(inputs: KochinInputs, rho: float | None = None, options: FarFieldOptions | None = None):
     """:class:`SteadyForces` for every (method, motion), computed together (one set of k-nodes)."""
+    return _forces(inputs, *_checked(rho, options), COMBOS)
+
+
+def _checked(rho, options):
+    """(rho, options) validated: the density (None: engine.constants.RHO) and the options (None: the defaults)."""
     opts = (options or FarFieldOptions()).validate()
     rho, _ = resolve(rho, None)
     if not (math.isfinite(rho) and rho > 0):
         raise InputError.single("rho", rho, "a water density > 0 kg/m³")
+    return rho, opts
+
+
+def _forces(inputs: KochinInputs, rho: float, opts: FarFieldOptions, combos):
+    """{(method, motion): SteadyForces} of ``combos``, from the one cached :class:`_Plan` of (inputs, opts)."""
     g = float(inputs.g)
     per = _CACHE.setdefault(inputs, {})
     if opts not in per:
         per[opts] = _compute(inputs, opts)
-    out, a = per[opts]
+    out, a = per[opts].fill(combos)
     res = {}
     for i, (m, mo) in enumerate(COMBOS):
+        if (m, mo) not in combos:
+            continue
         res[(m, mo)] = SteadyForces(
             added_resistance=rho * g * a * out["R"][:, i],
             sway_force=rho * g * a * out["Y"][:, i],
@@ -528,8 +587,9 @@ def steady_forces(inputs: KochinInputs, method: str = "exact", motion: str = "fr
 
     Notes
     -----
-    All four (method, motion) combinations are computed on the first call and cached on ``inputs``
-    (per options); the cache does not change what later calls return. ω < 0 (seed 001 Note 1 region
+    The k-nodes and the node layout are computed on the first call and cached on ``inputs`` (per
+    options), with each (method, motion) evaluated when first asked for; a combination gets the same
+    bits alone as with the others, so the cache does not change what later calls return. ω < 0 (seed 001 Note 1 region
     III) is computed as the same flow at |ω| (conjugated strengths, heading β + π); conditions that
     failed upstream, have ω = 0 or |τ| = 1/4 exactly are NaN. By default (``end_treatment="auto"``) a
     condition with an open end (Q or M ≠ 0 at an end station) is computed with the cut-off instead of
@@ -547,4 +607,4 @@ def steady_forces(inputs: KochinInputs, method: str = "exact", motion: str = "fr
     (1,)
     """
     check_choice(method, motion)
-    return steady_forces_all(inputs, rho, options)[(method, motion)]
+    return _forces(inputs, *_checked(rho, options), ((method, motion),))[(method, motion)]

@@ -293,3 +293,25 @@ def test_scalar_routine_for_compiled_callers_matches():
     # the caller's code is compiled without FMA contraction: equal up to rounding
     np.testing.assert_allclose(out, want, rtol=1e-14, atol=0)
     assert np.isnan(out[-2]) and out[-3] == complex(math.inf, 0.0)
+
+
+def test_table_is_the_band_by_band_table():
+    # issue 14: the Taylor table is built for every band's centres at once; each band alone gives the same
+    # bits (the reference values and the recurrence are elementwise), so a kernel value does not depend on it
+    from seasheet.engine.bem2d import green as gm
+
+    table = gm._TAYLOR.reshape(gm._NLEV, 2 * gm._Q, 4 * gm._Q, gm._DEG + 1)
+    for li, L in enumerate(range(gm._LMIN, gm._LMAX + 1)):
+        S = 2.0**L
+        d = S / gm._Q
+        u0 = (-2.0 * S + (np.arange(4 * gm._Q) + 0.5) * d)[None, :] + 1j * (-2.0 * S + (np.arange(2 * gm._Q) + 0.5) * d)[:, None]
+        used = np.maximum(np.abs(u0.real), np.abs(u0.imag)) > S
+        uu = u0[used]
+        e = gm._reference_values(uu)
+        assert np.array_equal(table[li][used][:, 0], e), L
+        wn = np.ones_like(uu)
+        for n in range(1, gm._DEG + 1):
+            e = (1.0 - uu * e) / n
+            wn = wn * (-1.0 / uu)
+            assert np.array_equal(table[li][used][:, n], e * wn), (L, n)
+        assert np.all(np.isnan(table[li][~used]))

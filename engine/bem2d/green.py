@@ -19,9 +19,9 @@ Method (f(u) = e^u E1(u); m = max(|Re u|, |Im u|)):
   |u - u0| <= 0.084 |u0| and the error stays below about 4e-12 (at cell corners). The
   coefficients follow from f(u0) alone through f' = f - 1/u: c_n = (c_{n-1} + (-1)^n u0^{-n}) / n.
   f(u0) comes from the power series near the cut and the continued fraction elsewhere; the table
-  (9 bands x 16 x 32 cells x 11, 0.8 MB) is built once at import in about 25 ms. The centres lie in the lower half plane and the
-  expansion of the lower-side function is analytic across the cut, so a point on the cut takes the
-  real part: the mean of both sides.
+  (9 bands x 16 x 32 cells x 11, 0.8 MB) is built once at import in about 25 ms, every band at once.
+  The centres lie in the lower half plane and the expansion of the lower-side function is analytic
+  across the cut, so a point on the cut takes the real part: the mean of both sides.
 * m < 1/8: f = e^u (-γ - log u) + Σ a_n u^n, where Σ a_n u^n = e^u Ein(u) has real coefficients
   from (n+1) a_{n+1} = a_n + 1/(n+1)!  (since (e^u Ein)' = e^u Ein + (e^u - 1)/u).
 * m >= 64: asymptotic series f ~ Σ_{n<10} (-1)^n n!/u^{n+1} (DLMF 6.12.1; relative error < 4e-12,
@@ -112,25 +112,29 @@ def _build_taylor_table():
     used and hold NaN, so an indexing error cannot pass unnoticed.
     """
     coefs = np.full((_NLEV, 2 * _Q, 4 * _Q, _DEG + 1), np.nan + 0j)
+    u0 = np.empty((_NLEV, 2 * _Q, 4 * _Q), dtype=complex)
     for li, L in enumerate(range(_LMIN, _LMAX + 1)):
         S = 2.0**L
         d = S / _Q
         cx = -2.0 * S + (np.arange(4 * _Q) + 0.5) * d
         cy = -2.0 * S + (np.arange(2 * _Q) + 0.5) * d
-        u0 = cx[None, :] + 1j * cy[:, None]  # (2Q, 4Q)
-        used = np.maximum(np.abs(u0.real), np.abs(u0.imag)) > S
-        uu = u0[used]  # (n_used,)
-        e = _reference_values(uu)
-        c = np.empty((uu.size, _DEG + 1), dtype=complex)
-        c[:, 0] = e
-        w = -1.0 / uu
-        wn = np.ones_like(uu)
-        for n in range(1, _DEG + 1):
-            # c_n = e_n (−1/u0)^n with e_n = (1 − u0 e_{n−1}) / n, from f' = f − 1/u
-            e = (1.0 - uu * e) / n
-            wn = wn * w
-            c[:, n] = e * wn
-        coefs[li][used] = c
+        u0[li] = cx[None, :] + 1j * cy[:, None]  # (2Q, 4Q)
+    S = 2.0 ** np.arange(_LMIN, _LMAX + 1)[:, None, None]
+    used = np.maximum(np.abs(u0.real), np.abs(u0.imag)) > S
+    # every band's used centres in one array (54 -> 24 ms at import): the steps are elementwise, so each
+    # centre gets the bits it got band by band (tests/test_green.py::test_table_is_the_band_by_band_table)
+    uu = u0[used]
+    e = _reference_values(uu)
+    c = np.empty((uu.size, _DEG + 1), dtype=complex)
+    c[:, 0] = e
+    w = -1.0 / uu
+    wn = np.ones_like(uu)
+    for n in range(1, _DEG + 1):
+        # c_n = e_n (−1/u0)^n with e_n = (1 − u0 e_{n−1}) / n, from f' = f − 1/u
+        e = (1.0 - uu * e) / n
+        wn = wn * w
+        c[:, n] = e * wn
+    coefs[used] = c
     return coefs
 
 

@@ -74,6 +74,7 @@ PATCHES = [
     ("synthesis", "seasheet.engine.pipeline", "synthesise", None),
     ("synthesis", "seasheet.engine.pipeline", "assemble", None),
     ("ff_rest", "seasheet.engine.farfield.steady", "_compute", None),
+    ("ff_rest", "seasheet.engine.farfield.steady", "_evaluate", None),
     ("ff_nodes", "seasheet.engine.farfield.steady", "_layout", None),
     ("ff_nodes", "seasheet.engine.farfield.steady", "_tails", None),
     ("ff_kochin", "seasheet.engine.farfield.kochin3d", "evaluate", "KochinEvaluator"),

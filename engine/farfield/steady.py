@@ -422,18 +422,7 @@ def _evaluate(plan: _Plan, combos):
         out["Y"][rows] = -IY / (4 * np.pi * k0)  # (147) gives −Ȳ
         out["N"][rows] = IN / (4 * np.pi * k0) - 0.5 * sb * np.real(Hp + cbK / k0 * H)  # (148)
 
-    starts = range(0, idx.size, _CHUNK)
-    if len(starts) > 1 and use_parallel():  # every other batch on the helper thread: the same bits
-        later = [helper_thread().submit(batch, st) for st in starts[1::2]]
-        try:
-            for st in starts[::2]:
-                batch(st)
-        finally:
-            for f in later:
-                f.result()
-    else:
-        for st in starts:
-            batch(st)
+    _share(batch, [(st,) for st in range(0, idx.size, _CHUNK)])
 
 
 def _which(mask, ok):
@@ -489,36 +478,58 @@ def _tails(panels, nu, Dq, Dm, Rq, Rm, ell, meth, free, opts: FarFieldOptions):
     has = np.any(terms > 0, axis=1)
     grid = np.where(has, tail_grid(terms.max(axis=1)), 0)  # (n,)
     fm = free[None, :, None]
+    blocks = []
     for Mth in np.unique(grid[has]):
-        cols, wts, xq = _theta_interpolation(panels, int(Mth))
-
-        def at_theta(Y, cols=cols, wts=wts):  # (n_s, 2, n_x) station values -> (n_s, 2, M−1) at cos θ_m
-            return np.sum(Y[..., cols] * wts, axis=-1)
-
         members = np.flatnonzero(grid == Mth)
         step = max(1, int(_CHUNK * 1024 // Mth))  # bounds memory: (step, 4, M) complex per array
-        for start in range(0, members.size, step):
-            sel = members[start:start + step]
-            el = ell[sel][:, None]
-            # Q(cos θ_m): σ7 interpolated as in the Simpson rule, e^{iℓx} exact
-            ph = np.exp(1j * el[:, :, None] * xq)  # (n_s, 1, M−1)
-            rq = at_theta(Rq[sel])[:, meth]
-            rm = at_theta(Rm[sel])[:, meth]
-            qt = at_theta(Dq[sel])[:, meth] * ph + np.where(fm, rq, 0.0)  # (n_s, 4, M−1)
-            mt = at_theta(Dm[sel])[:, meth] * ph + np.where(fm, rm, 0.0)
-            for j in range(2):
-                on = terms[sel, j] > 0
-                if not np.any(on):
-                    continue
-                rows = sel[on]
-                nuj = nu[rows, j][:, None]
-                n_max = int(terms[rows, j].max())
-                keep = (np.arange(1, n_max + 1)[None, :] <= terms[rows, j][:, None])[:, None, :]  # (n_on, 1, N)
-                cn = np.where(keep, fourier_coefficients(qt[on], xq, nuj, n_max), 0.0)
-                sn = np.where(keep, fourier_coefficients(mt[on], xq, nuj, n_max), 0.0)
-                for key, v in tail_sums(cn, sn, nuj).items():
-                    out[j][key][rows] = v
+        blocks += [(int(Mth), members[start:start + step]) for start in range(0, members.size, step)]
+    interp = {M: _theta_interpolation(panels, M) for M in dict.fromkeys(M for M, _ in blocks)}
+
+    def block(Mth, sel):  # the conditions ``sel`` on the θ grid Mth: writes their rows of out
+        cols, wts, xq = interp[Mth]
+
+        def at_theta(Y):  # (n_s, 2, n_x) station values -> (n_s, 2, M−1) at cos θ_m
+            return np.sum(Y[..., cols] * wts, axis=-1)
+
+        el = ell[sel][:, None]
+        # Q(cos θ_m): σ7 interpolated as in the Simpson rule, e^{iℓx} exact
+        ph = np.exp(1j * el[:, :, None] * xq)  # (n_s, 1, M−1)
+        rq = at_theta(Rq[sel])[:, meth]
+        rm = at_theta(Rm[sel])[:, meth]
+        qt = at_theta(Dq[sel])[:, meth] * ph + np.where(fm, rq, 0.0)  # (n_s, 4, M−1)
+        mt = at_theta(Dm[sel])[:, meth] * ph + np.where(fm, rm, 0.0)
+        for j in range(2):
+            on = terms[sel, j] > 0
+            if not np.any(on):
+                continue
+            rows = sel[on]
+            nuj = nu[rows, j][:, None]
+            n_max = int(terms[rows, j].max())
+            keep = (np.arange(1, n_max + 1)[None, :] <= terms[rows, j][:, None])[:, None, :]  # (n_on, 1, N)
+            cn = np.where(keep, fourier_coefficients(qt[on], xq, nuj, n_max), 0.0)
+            sn = np.where(keep, fourier_coefficients(mt[on], xq, nuj, n_max), 0.0)
+            for key, v in tail_sums(cn, sn, nuj).items():
+                out[j][key][rows] = v
+
+    _share(block, blocks)
     return out
+
+
+def _share(fn, tasks):
+    """``fn(*t)`` for every t of ``tasks`` (each writes its own rows): every other one on the helper thread
+    when a core is free (engine.native.spare_core). A task is the same computation wherever it runs, so the
+    results are the one-thread bits (tests/test_farfield_batch.py)."""
+    if len(tasks) > 1 and use_parallel():
+        later = [helper_thread().submit(fn, *t) for t in tasks[1::2]]
+        try:
+            for t in tasks[::2]:
+                fn(*t)
+        finally:
+            for f in later:
+                f.result()
+    else:
+        for t in tasks:
+            fn(*t)
 
 
 _CACHE: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()

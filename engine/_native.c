@@ -12,6 +12,7 @@
 #include <Python.h>
 #include <math.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 #ifdef _OPENMP
 #include <omp.h>
@@ -276,6 +277,45 @@ void seasheet_stacked_matmul(const cplx *a, const cplx *b, cplx *out, int64_t n,
                 for (int64_t q = 0; q < K; q++) o[r * K + q] = cadd(o[r * K + q], cmul(arj, bj[q]));
             }
     }
+}
+
+/* ---- engine/farfield/kochin3d.py KochinEvaluator.evaluate: the panel-end form ----------------------
+ * out[i, f, q] = ((G2 r - G1) r + G0) r, r = 1/(ik) = (0, -1/k), G_c[f] = sum_j Dt[i, cF + f, j] e^{ik b_j}
+ * for k = k[i, q]; e^{ik b_j} from (cos, sin) of k b_0, then a running product by e^{ik d} when the b_j are
+ * equally spaced (uniform = 1, d their spacing), else (cos, sin) of k b_j each. Dt (n, 3F, nb), k (n, nk),
+ * out (n, F, nk); one thread (the far field's batches are its parallelism). */
+int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, cplx *out, int64_t n, int64_t F,
+                         int64_t nb, int64_t nk, int64_t uniform, double d) {
+    cplx *E = (cplx *)malloc((size_t)(nb + 3 * F) * sizeof(cplx));
+    if (!E) return 1;
+    cplx *G = E + nb;
+    for (int64_t i = 0; i < n; i++) {
+        const cplx *Di = Dt + i * 3 * F * nb;
+        for (int64_t q = 0; q < nk; q++) {
+            double kk = k[i * nk + q];
+            if (uniform) {
+                E[0] = C(cos(kk * b[0]), sin(kk * b[0]));
+                cplx st = C(cos(kk * d), sin(kk * d));
+                for (int64_t j = 1; j < nb; j++) E[j] = cmul(E[j - 1], st);
+            } else {
+                for (int64_t j = 0; j < nb; j++) E[j] = C(cos(kk * b[j]), sin(kk * b[j]));
+            }
+            for (int64_t r = 0; r < 3 * F; r++) {
+                cplx acc = C(0.0, 0.0);
+                const cplx *row = Di + r * nb;
+                for (int64_t j = 0; j < nb; j++) acc = cadd(acc, cmul(row[j], E[j]));
+                G[r] = acc;
+            }
+            cplx rr = C(0.0, -1.0 / kk);
+            for (int64_t f = 0; f < F; f++) {
+                cplx o = csub(cmul(G[2 * F + f], rr), G[F + f]);
+                o = cmul(cadd(cmul(o, rr), G[f]), rr);
+                out[(i * F + f) * nk + q] = o;
+            }
+        }
+    }
+    free(E);
+    return 0;
 }
 
 /* ---- engine/bem2d/grid.py: out[a] = Σ_q w[a, q] T[idx[a, q]] ---------------------------------------- */

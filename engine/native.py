@@ -54,6 +54,8 @@ def _load():
     so.seasheet_assemble.restype = ctypes.c_int
     so.seasheet_stacked_matmul.argtypes = [_p, _p, _p, _i, _i, _i, _i]
     so.seasheet_stacked_matmul.restype = None
+    so.seasheet_kochin_ends.argtypes = [_p] * 4 + [_i] * 5 + [_d]
+    so.seasheet_kochin_ends.restype = ctypes.c_int
     so.seasheet_weighted_sum.argtypes = [_p, _p, _p, _p, _i, _i]
     so.seasheet_weighted_sum.restype = None
     so.seasheet_solve2.argtypes = [_p, _d, _d] + [_p] * 6 + [_d] * 4 + [_p] * 4 + [_i]

@@ -57,6 +57,9 @@ influence_numba._assemble_serial(K, prep.Zs, prep.sgs, prep.Zm, prep.sgm, prep.P
 out.update(Ss=mats[0], Ds=mats[1], Sa=mats[2], Da=mats[3])
 a, b = cases.matmul_case()
 out["mm"] = _matmul.stacked_matmul(a, b, np.empty((a.shape[0], a.shape[1], b.shape[2]), complex))
+for tag, (Dt, kk, bb, uniform) in cases.kochin_ends_cases().items():
+    out["ke_" + tag] = _matmul.kochin_ends(Dt, kk, bb, np.empty((Dt.shape[0], Dt.shape[1] // 3, kk.shape[1]), complex),
+                                           uniform, float(bb[1] - bb[0]))
 T, kg, Kq = cases.grid_case()
 idx, w = grid.lagrange_weights(kg, Kq)
 out["ws"] = np.empty((Kq.size,) + T.shape[1:], complex)
@@ -114,6 +117,15 @@ def matmul_case():
             rng.normal(size=(5, 9, 4)) + 1j * rng.normal(size=(5, 9, 4)))
 
 
+def kochin_ends_cases():
+    # the far field's panel-end sums: equally spaced panel ends (the running product) and unequal ones
+    rng = np.random.default_rng(17)
+    Dt = rng.normal(size=(3, 12, 7)) + 1j * rng.normal(size=(3, 12, 7))
+    kk = rng.uniform(-60.0, 60.0, size=(3, 40))
+    return {"uniform": (Dt, kk, np.linspace(-1.0, 1.0, 7), True),
+            "unequal": (Dt, kk, np.sort(rng.uniform(-1.0, 1.0, 7)), False)}
+
+
 def grid_case():
     rng = np.random.default_rng(13)
     T = rng.normal(size=(12, 3, 5, 5)) + 1j * rng.normal(size=(12, 3, 5, 5))
@@ -160,6 +172,22 @@ def test_stacked_matmul_and_grid_interpolation_are_numbas_to_the_bit(numba_refs)
     assert same(kochin3d._stacked_matmul(*cases.matmul_case()), refs["mm"])
     T, kg, K = cases.grid_case()
     assert same(grid.interpolate({"sym": T}, kg, K)["sym"], refs["ws"])
+
+
+def test_far_field_panel_end_sums_are_numbas_to_the_bit(numba_refs):
+    from seasheet.engine.farfield import kochin3d
+
+    refs, cases = numba_refs
+    for tag, (Dt, kk, bb, uniform) in cases.kochin_ends_cases().items():
+        d = np.diff(bb)
+        assert uniform == bool(np.allclose(d, d[0], rtol=1e-12, atol=0.0))  # the path the evaluator takes
+        got = kochin3d._panel_end_sums(Dt, kk, bb)
+        assert same(got, refs["ke_" + tag]), tag
+        # and the sums they stand for, to round-off: numpy's exponentials and products
+        F = Dt.shape[1] // 3
+        G = np.einsum("nrb,nbk->nrk", Dt, np.exp(1j * kk[:, None, :] * bb[None, :, None]))
+        r = (1.0 / (1j * kk))[:, None, :]
+        np.testing.assert_allclose(got, ((G[:, 2 * F:] * r - G[:, F:2 * F]) * r + G[:, :F]) * r, rtol=1e-12, atol=1e-12)
 
 
 def test_formula_solve_is_numbas_to_the_bit(numba_refs):

@@ -136,11 +136,8 @@ class KochinEvaluator:
             k_sw = self._switch(cf, D)
         small = np.abs(k) < k_sw[:, None]  # (n, n_k)
         ks = np.where(small, 1.0, k)
-        E = _exp_grid(ks, pan.boundaries)  # (n, n_b, n_k)
         Dt = np.ascontiguousarray(np.moveaxis(D, 3, 1)).reshape(n, 3 * F, pan.boundaries.size)  # (n, 3F, n_b)
-        G = _stacked_matmul(Dt, E)  # (n, 3F, n_k)
-        r = (1.0 / (1j * ks))[:, None, :]  # 1/(ik): (n, 1, n_k)
-        out = ((G[:, 2 * F:] * r - G[:, F:2 * F]) * r + G[:, :F]) * r  # Σ_j (−1)^j G_j/(ik)^{j+1}: (n, F, n_k)
+        out = _panel_end_sums(Dt, np.ascontiguousarray(ks, dtype=float), pan.boundaries)  # (n, F, n_k)
         m_c = small.sum(axis=1)  # small-|k| nodes per condition, gathered to the front of a padded block
         m = int(m_c.max(initial=0))
         if m:
@@ -174,6 +171,35 @@ def _stacked_matmul(a, b):
     except ImportError:  # pragma: no cover - no numba: numpy's einsum loop
         return np.einsum("nij,njk->nik", a, b)
     return stacked_matmul(a, b, out)
+
+
+def _panel_end_sums(Dt, k, b):
+    """Σ_j (−1)^j G_j/(ik)^{j+1} with G_j[f] = Σ_b Dt[:, jF + f, b] e^{ik b}: (n, F, n_k) for Dt (n, 3F, n_b), k (n, n_k).
+
+    One compiled pass per node (engine/_native.c, else engine.farfield._matmul's numba: the same loop, the same
+    bits), e^{ikb} by a running product on equally spaced ends; without either, numpy's exponential grid and
+    products (the same sums, other round-off).
+    """
+    from .. import native
+
+    n, R, nb = Dt.shape
+    F, nk = R // 3, k.shape[1]
+    d = np.diff(b)
+    uniform = b.size > 2 and bool(np.allclose(d, d[0], rtol=1e-12, atol=0.0))
+    out = np.empty((n, F, nk), dtype=complex)
+    so = native.lib()
+    if so is not None:
+        if so.seasheet_kochin_ends(native.ptr(Dt), native.ptr(k), native.ptr(b), native.ptr(out), n, F, nb, nk,
+                                   int(uniform), float(d[0])):
+            raise MemoryError("the far field's Kochin sums could not allocate their work buffer")
+        return out
+    try:
+        from ._matmul import kochin_ends
+    except ImportError:  # pragma: no cover - no numba: numpy's grid and products
+        G = _stacked_matmul(Dt, _exp_grid(k, b))  # (n, 3F, n_k)
+        r = (1.0 / (1j * k))[:, None, :]  # 1/(ik): (n, 1, n_k)
+        return ((G[:, 2 * F:] * r - G[:, F:2 * F]) * r + G[:, :F]) * r
+    return kochin_ends(Dt, k, np.ascontiguousarray(b, dtype=float), out, uniform, float(d[0]))
 
 
 def _exp_grid(k, b):

@@ -13,6 +13,11 @@ the wall time of each whole process (median, min), the child's own time from its
 steady force, the process's CPU time (user + sys, all threads: steadier than wall time on a shared machine),
 and the load average before each run. ``--python`` adds a second interpreter (another
 checkout's venv) to the rotation, so a before/after pair shares the machine's state.
+
+Before timing, each interpreter's SeaSheet is byte-compiled (``compileall`` on its package folders), as
+``pip install`` leaves a regular install; an editable install under ``PYTHONDONTWRITEBYTECODE=1`` (this
+machine's environment) otherwise compiles every engine module from source in every process, 0.15-0.2 s of
+the run (benchmarks/profile.md, "Round four"). ``--no-compile`` skips this step.
 """
 
 from __future__ import annotations
@@ -57,6 +62,14 @@ def _run(cmd, cwd=None):
     return wall, inner, load, cpu
 
 
+COMPILE = """
+import compileall, sys
+import seasheet, seasheet.engine
+ok = all(compileall.compile_dir(p, quiet=1) for p in list(seasheet.__path__) + list(seasheet.engine.__path__))
+sys.exit(0 if ok else 1)
+"""
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--pdstrip", required=True, help="the PDStrip executable (built -O3 -march=native)")
@@ -64,6 +77,7 @@ def main(argv=None):
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--python", default=None, help="a second interpreter (another checkout) to alternate with")
     ap.add_argument("--label-other", default="other")
+    ap.add_argument("--no-compile", action="store_true", help="do not byte-compile SeaSheet's modules first")
     args = ap.parse_args(argv)
     exe = os.path.abspath(args.pdstrip)
     scratch = tempfile.mkdtemp(prefix="pdstrip-")
@@ -74,12 +88,15 @@ def main(argv=None):
         sides = [("PDStrip", [exe, "pdstrip.inp"], scratch), ("SeaSheet", [sys.executable, "-c", WORK], None)]
         if args.python:
             sides.append((f"SeaSheet {args.label_other}", [args.python, "-c", WORK], None))
+        if not args.no_compile:
+            for name, cmd, _ in sides[1:]:
+                subprocess.run([cmd[0], "-c", COMPILE], check=True)
         res = {name: [] for name, _, _ in sides}
         for _ in range(args.repeat):
             for name, cmd, cwd in sides:
                 res[name].append(_run(cmd, cwd))
         print(f"# {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, {args.repeat} alternating runs each; "
-              f"PDStrip {exe}")
+              f"PDStrip {exe}; SeaSheet {'as found' if args.no_compile else 'byte-compiled first'}")
         print("| program | wall median | wall min | first import → last steady force (median, min) | CPU (user+sys) "
               "median | load average |")
         print("|---|---|---|---|---|---|")

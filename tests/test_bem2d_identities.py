@@ -277,6 +277,32 @@ def test_entries_sharing_K_share_one_solve():
             np.testing.assert_allclose(getattr(sol, name)[sl], getattr(one, name), rtol=1e-10, atol=1e-13)
 
 
+def test_a_heading_shared_K_does_not_widen_the_other_solves(monkeypatch):
+    # issue 14: K with at most two entries are solved 4 columns wide apart from a K shared by many headings;
+    # the answers are the bits of every K at the chunk's full width (OpenBLAS gives a column the same bits in
+    # any full 4-column block; the solve is column by column), and each K's solve really is narrower
+    import seasheet.engine.bem2d.solver as solver
+
+    pn = Section.lewis(0.1, -0.05, 1.0, 16).panels()
+    shared = np.full(7, 1.1)  # seven headings at U = 0
+    K = np.concatenate([[0.4, 2.6, 0.7, 0.7], shared])
+    k0 = np.concatenate([[0.45, 2.2, 0.8, 0.6], shared])
+    beta = np.radians(np.concatenate([[150.0, 30.0, 120.0, 60.0], np.linspace(0.0, 180.0, 7)]))
+    widths = []
+    real = solver._solve
+    monkeypatch.setattr(solver, "_solve", lambda S, A, v, ls: widths.append(v.shape[-1]) or real(S, A, v, ls))
+    got = solve_batch(pn, K, k0=k0, beta=beta)
+    # sym and anti: the narrow K at 4 columns (K = 2.6 in a chunk part of its own: free-surface rows), the shared
+    # K alone at 2 + 7
+    assert sorted(set(widths)) == [4, 9] and widths.count(9) == 2
+    monkeypatch.setattr(solver, "_widths", lambda counts: (np.arange(counts.size), [(slice(0, counts.size),
+                                                                                    2 + int(counts.max()))]))
+    solver._PREPARED.clear()
+    ref = solve_batch(pn, K, k0=k0, beta=beta)
+    for name in ("phi", "phi7c", "phi7s", "added_mass", "damping", "kochin", "kochin7", "kochin7_nsm"):
+        assert np.array_equal(getattr(got, name), getattr(ref, name)), name
+
+
 def test_surge_potential_and_nx_term():
     # φ1 (∂φ1/∂n = n_x) is symmetric and scales with n_x; the ñ_z = n_z + i n_x cos β term enters φ7^C
     base = Section.semicircle(1.0, 16).panels()

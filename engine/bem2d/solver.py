@@ -43,8 +43,9 @@ rectangle allows (``FS_RAMP``), so they cost nothing at low K and leave no step 
 ``"keep"`` solves the plain N × N system (31). docs/bem2d.md says why this choice and shows the effect.
 
 Work sharing: entries with equal K share their matrices and one factorisation (their diffraction
-problems become extra right-hand sides); sections with identical nodes share one wave-part assembly;
-the K-independent parts are cached per PanelSet.
+problems become extra right-hand sides); a K with at most two entries is solved 4 columns wide, apart from
+the K a chunk's headings share at U = 0 (the same bits as at the chunk's full width); sections with
+identical nodes share one wave-part assembly; the K-independent parts are cached per PanelSet.
 """
 
 from __future__ import annotations
@@ -380,6 +381,18 @@ def solve_batch(panels, K, *, k0=None, beta=None, irregular="remove", g=None, n_
                          k0=k0, beta=beta, g=g, irregular=irregular)
 
 
+def _widths(counts):
+    """Blocks of the unique K (ordered so that each block is contiguous) by right-hand-side width: K with at
+    most two entries (one 4-column block: 2 modes + 2 diffraction problems) apart from the wider ones, so a
+    chunk's one heading-shared K (13 headings at U = 0) does not widen every other K's solve.
+    Returns (perm, [(slice, ncol), …]) with ``perm`` the order of the unique K."""
+    narrow = counts <= 2
+    perm = np.concatenate([np.flatnonzero(narrow), np.flatnonzero(~narrow)])
+    n, full = int(narrow.sum()), 2 + int(counts.max(initial=0))
+    blocks = [(sl, nc) for sl, nc in ((slice(0, n), min(4, full)), (slice(n, counts.size), full)) if sl.stop > sl.start]
+    return perm, blocks
+
+
 def _weight_fs_rows(prep, mats, K):
     """Weight the interior free-surface rows of the matrices in place (see _Prepared.fs_weight)."""
     N = prep.N
@@ -428,6 +441,11 @@ def _solve_part(prep, K, k0, beta, finite, least_squares, grid=None):
     nk, N = K.shape[0], prep.N
     uK, inv = np.unique(K, return_inverse=True)
     nu = uK.size
+    diffraction = k0 is not None
+    perm, blocks = _widths(np.bincount(inv, minlength=nu) if diffraction else np.zeros(nu, int))
+    where = np.empty(nu, int)
+    where[perm] = np.arange(nu)
+    uK, inv = uK[perm], where[inv]  # each width block contiguous, K ascending within it
     mats = None
     if grid is None:
         mats = prep.matrices(uK) if finite else prep.rankine_only(nu)
@@ -438,7 +456,6 @@ def _solve_part(prep, K, k0, beta, finite, least_squares, grid=None):
     slot = np.empty(nk, int)
     slot[order] = np.arange(nk) - np.repeat(np.cumsum(counts) - counts, counts)  # rank within its K
     ns = prep.v_sym.shape[0]
-    diffraction = k0 is not None
     ncol = 2 + (int(counts.max()) if diffraction else 0)
     rhs = {}
     for key, v in (("sym", prep.v_sym), ("anti", prep.v_anti)):
@@ -454,19 +471,24 @@ def _solve_part(prep, K, k0, beta, finite, least_squares, grid=None):
     sol = {}
     if grid is not None:
         T = _grid.interpolate(grid[0], grid[1], uK)
-        sol = {key: T[key] @ rhs[key] for key in ("sym", "anti")}
-    for key in () if grid is not None else ("sym", "anti"):
-        S, A = mats[key]
-        try:
-            sol[key] = _solve(S, A, rhs[key], least_squares)
-        except np.linalg.LinAlgError:
-            x = np.full((nu, ns, N, ncol), np.nan + 0j)
-            for i in range(nu):
-                try:
-                    x[i] = _solve(S[i], A[i], rhs[key][i], least_squares)
-                except np.linalg.LinAlgError:
-                    bad_u[i] = True
-            sol[key] = x
+    for key in ("sym", "anti"):
+        x = np.zeros((nu, ns, N, ncol), complex)
+        for sl, nc in blocks:  # each block solved with its own width (columns beyond it are zero)
+            b = np.ascontiguousarray(rhs[key][sl, ..., :nc])
+            if grid is not None:
+                x[sl, ..., :nc] = T[key][sl] @ b
+                continue
+            S, A = mats[key][0][sl], mats[key][1][sl]
+            try:
+                x[sl, ..., :nc] = _solve(S, A, b, least_squares)
+            except np.linalg.LinAlgError:
+                for i in range(sl.start, sl.stop):
+                    try:
+                        x[i, ..., :nc] = _solve(S[i - sl.start], A[i - sl.start], b[i - sl.start], least_squares)
+                    except np.linalg.LinAlgError:
+                        bad_u[i] = True
+                        x[i] = np.nan
+        sol[key] = x
     xs, xa = sol["sym"], sol["anti"]  # (nu, ns, N, ncol)
     phi_u = np.empty((nu, ns, 4, N), complex)
     phi_u[:, :, 0], phi_u[:, :, 2] = xs[..., 0], xs[..., 1]

@@ -89,7 +89,7 @@ def main(argv=None):
         if args.python:
             sides.append((f"SeaSheet {args.label_other}", [args.python, "-c", WORK], None))
         if not args.no_compile:
-            for name, cmd, _ in sides[1:]:
+            for _, cmd, _ in sides[1:]:
                 subprocess.run([cmd[0], "-c", COMPILE], check=True)
         res = {name: [] for name, _, _ in sides}
         for _ in range(args.repeat):

@@ -20,6 +20,17 @@
 
 typedef struct { double re, im; } cplx;
 
+/* The hottest loops are also compiled for x86-64-v3 and picked at load time where the processor has it: the
+ * same IEEE operations, with SSE4.1's rounding instructions for ceil and the VEX encoding (about 0.75 of the
+ * assembly's time, benchmarks/profile.md "Round four"). Without the vectoriser: GCC 12 turns the complex
+ * products it vectorises into fused multiply-adds (vfmaddsub) even under -ffp-contract=off, which changes the
+ * last bits; scalar code keeps numba's (tests/test_native.py). */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define HOT __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-tree-vectorize", "fp-contract=off")))
+#else
+#define HOT
+#endif
+
 static inline cplx C(double re, double im) { cplx z = {re, im}; return z; }
 static inline cplx cmul(cplx z, cplx w) {
     double ac = z.re * w.re, bd = z.im * w.im, ad = z.re * w.im, bc = z.im * w.re;
@@ -63,8 +74,8 @@ static inline cplx cexp_nb(cplx z) {                                          /*
 static inline int64_t f64_bits(double x) { int64_t b; memcpy(&b, &x, 8); return b; }
 static inline double bits_f64(int64_t b) { double x; memcpy(&x, &b, 8); return x; }
 
-/* taylor: (n_cells, DEG+1) complex; returns 0 (and leaves *out) outside 1/8 <= m < 64 or for NaN */
-static inline int table_point(double x, double y, const cplx *taylor, cplx *out) {
+/* the table cell of u = (x, y) and the offset h from its centre; returns 0 outside 1/8 <= m < 64 or for NaN */
+static inline int table_index(double x, double y, int64_t *row, cplx *h) {
     double yl = -fabs(y), ax = fabs(x), ay = -yl;
     double m = ax > ay ? ax : ay;
     if (!(m >= M_SMALL && m < M_ASYM)) return 0;
@@ -80,15 +91,28 @@ static inline int table_point(double x, double y, const cplx *taylor, cplx *out)
     if (iy < 0) iy = 0;
     double hr = x + s2 - ((double)ix + 0.5) * d;
     double hi = yl + s2 - ((double)iy + 0.5) * d;
-    cplx h = C(hr, hi);
-    int64_t row = ((e - LMIN) * 2 * QQ + iy) * 4 * QQ + ix;
-    const cplx *t = taylor + row * (DEG + 1);
-    cplx r = t[DEG];
-    for (int n = DEG - 1; n >= 0; n--) r = cadd(cmul(r, h), t[n]);
+    *h = C(hr, hi);
+    *row = ((e - LMIN) * 2 * QQ + iy) * 4 * QQ + ix;
+    return 1;
+}
+
+/* the lower-side value at a cell's point, taken to the side of y (the conjugate above the cut, real on it) */
+static inline cplx table_side(cplx r, double y) {
     double ri = r.im;
     if (y == 0.0) ri = 0.0;
     else if (y > 0.0) ri = -ri;
-    *out = C(r.re, ri);
+    return C(r.re, ri);
+}
+
+/* taylor: (n_cells, DEG+1) complex; returns 0 (and leaves *out) outside 1/8 <= m < 64 or for NaN */
+static inline int table_point(double x, double y, const cplx *taylor, cplx *out) {
+    int64_t row;
+    cplx h;
+    if (!table_index(x, y, &row, &h)) return 0;
+    const cplx *t = taylor + row * (DEG + 1);
+    cplx r = t[DEG];
+    for (int n = DEG - 1; n >= 0; n--) r = cadd(cmul(r, h), t[n]);
+    *out = table_side(r, y);
     return 1;
 }
 
@@ -140,6 +164,40 @@ static inline cplx point(double x, double y, const cplx *taylor, const double *s
     return rest_point(x, y, small, asym);
 }
 
+/* f(u_i) for n points: the table points' Horner sums four at a time (four independent chains the processor
+ * overlaps; every point gets the operations of table_point), the others by rest_point. row, h: n work slots. */
+static void points(const cplx *u, cplx *out, int64_t n, const cplx *taylor, const double *small, const double *asym,
+                   int64_t *row, cplx *h, int64_t *at) {
+    int64_t m = 0;
+    for (int64_t i = 0; i < n; i++) {
+        if (table_index(u[i].re, u[i].im, &row[m], &h[m])) at[m++] = i;
+        else out[i] = rest_point(u[i].re, u[i].im, small, asym);
+    }
+    int64_t q = 0;
+    for (; q + 4 <= m; q += 4) {
+        const cplx *t0 = taylor + row[q] * (DEG + 1), *t1 = taylor + row[q + 1] * (DEG + 1);
+        const cplx *t2 = taylor + row[q + 2] * (DEG + 1), *t3 = taylor + row[q + 3] * (DEG + 1);
+        cplx h0 = h[q], h1 = h[q + 1], h2 = h[q + 2], h3 = h[q + 3];
+        cplx r0 = t0[DEG], r1 = t1[DEG], r2 = t2[DEG], r3 = t3[DEG];
+        for (int k = DEG - 1; k >= 0; k--) {
+            r0 = cadd(cmul(r0, h0), t0[k]);
+            r1 = cadd(cmul(r1, h1), t1[k]);
+            r2 = cadd(cmul(r2, h2), t2[k]);
+            r3 = cadd(cmul(r3, h3), t3[k]);
+        }
+        out[at[q]] = table_side(r0, u[at[q]].im);
+        out[at[q + 1]] = table_side(r1, u[at[q + 1]].im);
+        out[at[q + 2]] = table_side(r2, u[at[q + 2]].im);
+        out[at[q + 3]] = table_side(r3, u[at[q + 3]].im);
+    }
+    for (; q < m; q++) {
+        const cplx *t = taylor + row[q] * (DEG + 1);
+        cplx r = t[DEG];
+        for (int k = DEG - 1; k >= 0; k--) r = cadd(cmul(r, h[q]), t[k]);
+        out[at[q]] = table_side(r, u[at[q]].im);
+    }
+}
+
 static int n_threads(int64_t requested) {
 #ifdef _OPENMP
     return requested > 1 ? (int)requested : 1;
@@ -159,13 +217,16 @@ void seasheet_exp_e1(const cplx *u, cplx *out, int64_t n, const cplx *taylor, co
 }
 
 /* ---- the fused influence assembly: engine/bem2d/influence.py (_fcfs, _e_of, _assemble_item) -------- */
-static inline void fcfs(double K, cplx Z, double sg, cplx E, const cplx *taylor, const double *small,
-                        const double *asym, cplx *fc, cplx *fs) {
-    cplx u = rmul(-K, Z);
-    cplx W = point(u.re, u.im, taylor, small, asym);
+/* F_C and F_S (38)-(39) from W = e^u E1(u) at u = -K Z and E = e^{-KZ} */
+static inline void fcfs(cplx W, double sg, cplx E, cplx *fc, cplx *fs) {
     *fc = C(W.re + M_PI * E.im, -M_PI * E.re);
     *fs = rmul(sg, C(W.im - M_PI * E.re, -M_PI * E.im));
 }
+
+typedef struct {  /* one thread's work buffers of the assembly */
+    cplx *a, *b, *bc, *u, *W, *h;
+    int64_t *row, *at;
+} work_buffers;
 
 static inline cplx e_of(cplx a, cplx b, double sg) {
     cplx v = cmul(a, b);
@@ -182,7 +243,7 @@ typedef struct {
     int64_t nk, nu, ns, P, N, nreg;
 } assembly;
 
-static void assemble_item(const assembly *A, int64_t kk, cplx *a, cplx *b, cplx *bc) {
+HOT static void assemble_item(const assembly *A, int64_t kk, const work_buffers *w) {
     int64_t nu = A->nu, P = A->P, N = A->N, N1 = N + 1;
     int64_t k = kk / nu, g = kk - k * nu;
     int64_t i = A->rep[g], t0 = A->ptr[g], t1 = A->ptr[g + 1];
@@ -190,6 +251,7 @@ static void assemble_item(const assembly *A, int64_t kk, cplx *a, cplx *b, cplx 
     double inv = 2.0 / Kk;
     const cplx *Pf = A->Pf + i * P;
     const double *yn = A->yn + i * N1, *zn = A->zn + i * N1;
+    cplx *a = w->a, *b = w->b, *bc = w->bc, *u = w->u, *W = w->W;
     for (int64_t p = 0; p < P; p++) a[p] = cexp_nb(C(-Kk * Pf[p].im, -Kk * Pf[p].re));
     for (int64_t j = 0; j < N1; j++) {
         b[j] = cexp_nb(C(-Kk * zn[j], Kk * yn[j]));
@@ -202,14 +264,18 @@ static void assemble_item(const assembly *A, int64_t kk, cplx *a, cplx *b, cplx 
         cplx ap = a[p];
         const cplx *Zs = A->Zs + nblk + p * N1, *Zm = A->Zm + nblk + p * N1;
         const double *sgs = A->sgs + nblk + p * N1, *sgm = A->sgm + nblk + p * N1;
+        /* the row's kernel values at once: the starboard nodes, then the mirrored ones */
+        for (int64_t j = 0; j < N1; j++) {
+            u[j] = rmul(-Kk, Zs[j]);
+            u[N1 + j] = rmul(-Kk, Zm[j]);
+        }
+        points(u, W, 2 * N1, A->taylor, A->small, A->asym, w->row, w->h, w->at);
         cplx fcs0, fss0, fcm0, fsm0, fcs1, fss1, fcm1, fsm1;
-        fcfs(Kk, Zs[0], sgs[0], e_of(ap, b[0], sgs[0]), A->taylor, A->small, A->asym, &fcs0, &fss0);
-        fcfs(Kk, Zm[0], sgm[0], e_of(ap, bc[0], sgm[0]), A->taylor, A->small, A->asym, &fcm0, &fsm0);
+        fcfs(W[0], sgs[0], e_of(ap, b[0], sgs[0]), &fcs0, &fss0);
+        fcfs(W[N1], sgm[0], e_of(ap, bc[0], sgm[0]), &fcm0, &fsm0);
         for (int64_t j = 0; j < N; j++) {
-            fcfs(Kk, Zs[j + 1], sgs[j + 1], e_of(ap, b[j + 1], sgs[j + 1]), A->taylor, A->small, A->asym,
-                 &fcs1, &fss1);
-            fcfs(Kk, Zm[j + 1], sgm[j + 1], e_of(ap, bc[j + 1], sgm[j + 1]), A->taylor, A->small, A->asym,
-                 &fcm1, &fsm1);
+            fcfs(W[j + 1], sgs[j + 1], e_of(ap, b[j + 1], sgs[j + 1]), &fcs1, &fss1);
+            fcfs(W[N1 + j + 1], sgm[j + 1], e_of(ap, bc[j + 1], sgm[j + 1]), &fcm1, &fsm1);
             double cj = cc[j], sj = ss[j];
             int64_t q = blk + p * N + j;
             cplx sws = rmul(inv, addr(csub(rmul(sj, csub(fcs1, fcs0)), rmul(cj, csub(fss1, fss0))), A->L0s[q]));
@@ -249,17 +315,22 @@ int seasheet_assemble(const double *K, const cplx *Zs, const double *sgs, const 
     int failed = 0;
 #pragma omp parallel num_threads(nt) if (nt > 1)
     {
-        cplx *buf = (cplx *)malloc(sizeof(cplx) * (size_t)(P + 2 * (N + 1)));
-        if (buf == NULL) {
+        int64_t n2 = 2 * (N + 1);
+        cplx *buf = (cplx *)malloc(sizeof(cplx) * (size_t)(P + 5 * n2));
+        int64_t *ibuf = (int64_t *)malloc(sizeof(int64_t) * (size_t)(2 * n2));
+        if (buf == NULL || ibuf == NULL) {
 #pragma omp atomic write
             failed = 1;
         }
+        work_buffers w = {buf, buf + P, buf + P + N + 1, buf + P + n2, buf + P + 2 * n2, buf + P + 3 * n2, ibuf,
+                          ibuf + n2};
         int64_t kk;
 #pragma omp for schedule(dynamic, 1)
         for (kk = 0; kk < nk * nu; kk++) {
-            if (buf != NULL) assemble_item(&A, kk, buf, buf + P, buf + P + N + 1);
+            if (buf != NULL && ibuf != NULL) assemble_item(&A, kk, &w);
         }
         free(buf);
+        free(ibuf);
     }
     return failed;
 }
@@ -284,7 +355,7 @@ void seasheet_stacked_matmul(const cplx *a, const cplx *b, cplx *out, int64_t n,
  * for k = k[i, q]; e^{ik b_j} from (cos, sin) of k b_0, then a running product by e^{ik d} when the b_j are
  * equally spaced (uniform = 1, d their spacing), else (cos, sin) of k b_j each. Dt (n, 3F, nb), k (n, nk),
  * out (n, F, nk); one thread (the far field's batches are its parallelism). */
-int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, cplx *out, int64_t n, int64_t F,
+HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, cplx *out, int64_t n, int64_t F,
                          int64_t nb, int64_t nk, int64_t uniform, double d) {
     cplx *E = (cplx *)malloc((size_t)(nb + 3 * F) * sizeof(cplx));
     if (!E) return 1;

@@ -31,6 +31,21 @@ def test_the_extension_is_built_and_used():
     assert native.lib().seasheet_has_openmp() == 1
 
 
+def test_the_library_has_no_fused_multiply_add():
+    # -ffp-contract=off keeps numba's bits; GCC 12 still emits vfmaddsub for complex products it vectorises in
+    # an x86-64-v3 clone (engine/_native.c, HOT), so the clones are built without the vectoriser: none may remain
+    import shutil
+
+    objdump = shutil.which("objdump")
+    if objdump is None or sys.platform != "linux":
+        pytest.skip("objdump (binutils) is not installed")
+    from seasheet.engine import _native
+
+    text = subprocess.run([objdump, "-d", _native.__file__], capture_output=True, text=True, check=True).stdout
+    fused = [line for line in text.splitlines() if "\tvfm" in line or "\tvfnm" in line]
+    assert "seasheet_assemble" in text and not fused, fused[:5]
+
+
 # numba's references are computed in a child process with SEASHEET_KERNELS=numba (numba's kernels there, as
 # on a machine without the extension), so a failure in either implementation shows as a failed test
 _REFERENCES = """

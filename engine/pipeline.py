@@ -292,6 +292,7 @@ def solve_sections(plan: StripPlan):
     total = plan.steps
     yield Progress(0, total, "2D sections")
     solve_batch = _solve_batch() if np.any(~plan.failed) else None
+    waves = exciting.wave_integrals_by_condition(sec, k0, beta)  # each distinct incident wave once (all speeds)
     for ic, idx in enumerate(plan.chunks):
         if idx.size == 0:
             continue
@@ -312,7 +313,7 @@ def solve_sections(plan: StripPlan):
         om, om0, kk, bb, uu = omega[idx], omega0[idx], k0[idx], beta[idx], U[idx]
         Qc = radiation.section_coefficients(phi, sec, rho)
         Q[idx] = Qc
-        wave = exciting._wave_panel_integrals(sec, kk, bb)
+        wave = waves(idx)
         FK[idx] = exciting.froude_krylov(sec, kk, bb, rho, g, wave=wave)
         if plan.closed:  # n1 parts from the closed body (sections + end walls), Gauss's theorem
             FK[np.ix_(idx, _N1_DOF)] += (exciting.froude_krylov_n1_closed(sec, kk, bb, rho, g)

@@ -328,3 +328,22 @@ def test_steady_force_nans_are_listed():
     assert np.isfinite(R[0, 0, 0]) and (0, 0, 0) not in listed and "1/4" in listed[(0, 0, 2)]
     assert (0, 0, 1) not in listed and np.isfinite(R[0, 0, 1])
     assert any(n.startswith("steady forces (exact, free)") for n in st.notes) and r.failures == []
+
+
+def test_each_distinct_incident_wave_is_integrated_once():
+    # issue 14: the panel integrals of the incident wave and the closed-body area integrals depend on (k0, k0 sin β)
+    # only; speeds and the headings β, 180° − β where sin β has the same bits share one evaluation, with the
+    # bits of each condition's own (the rows are compared bit for bit)
+    hull = engine.example_hull("s175").with_sections(12)
+    sec = section_data(hull.panels(10))
+    k0 = np.tile(np.repeat([0.02, 0.05, 0.11], 5), 2)  # two "speeds": every wave twice
+    beta = np.tile(np.radians([0.0, 30.0, 90.0, 150.0, 180.0]), 6)
+    first, inv = exciting.distinct_waves(k0, beta)
+    assert first.size <= k0.size // 2 and np.array_equal(np.stack([k0, k0 * np.sin(beta)])[:, first][:, inv],
+                                                          np.stack([k0, k0 * np.sin(beta)]))
+    shared = exciting.wave_integrals_by_condition(sec, k0, beta)(np.arange(k0.size))
+    for i in range(k0.size):
+        own = exciting._wave_panel_integrals(sec, k0[i:i + 1], beta[i:i + 1])
+        assert all(np.array_equal(shared[key][i], own[key][0]) for key in own), i
+        assert np.array_equal(exciting.froude_krylov_n1_closed(sec, k0, beta, 1025.0, 9.81)[i],
+                              exciting.froude_krylov_n1_closed(sec, k0[i:i + 1], beta[i:i + 1], 1025.0, 9.81)[0]), i

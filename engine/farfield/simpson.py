@@ -52,7 +52,8 @@ class Panels:
         s = (x[self.nodes] - self.lo[:, None]) / self.H[:, None]  # (P, 3) nodes in σ = (x − lo)/H
         vander = s[:, :, None] ** np.arange(3)[None, None, :]  # (P, 3 nodes, 3 powers)
         self.vinv = np.linalg.inv(vander)  # (P, 3 powers, 3 nodes): y(σ) = Σ_j σ^j Σ_i vinv[j, i] y_i (A.1)-(A.2)
-        self.boundaries = np.unique(np.concatenate([self.lo, self.hi]))  # (n_b,) panel ends
+        # (n_b,) panel ends; return_index keeps numpy.ma (which the plain unique imports) out of a run
+        self.boundaries = np.unique(np.concatenate([self.lo, self.hi]), return_index=True)[0]
         self.lo_idx = np.searchsorted(self.boundaries, self.lo)
         self.hi_idx = np.searchsorted(self.boundaries, self.hi)
 

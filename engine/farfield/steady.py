@@ -479,7 +479,7 @@ def _tails(panels, nu, Dq, Dm, Rq, Rm, ell, meth, free, opts: FarFieldOptions):
     grid = np.where(has, tail_grid(terms.max(axis=1)), 0)  # (n,)
     fm = free[None, :, None]
     blocks = []
-    for Mth in np.unique(grid[has]):
+    for Mth in np.unique(grid[has], return_index=True)[0]:  # return_index: no numpy.ma import
         members = np.flatnonzero(grid == Mth)
         step = max(1, int(_CHUNK * 1024 // Mth))  # bounds memory: (step, 4, M) complex per array
         blocks += [(int(Mth), members[start:start + step]) for start in range(0, members.size, step)]

@@ -57,7 +57,9 @@ class ParticularsShape(EtaShape):
     """y = b·w(ξ)·h(ζ) solved for Cb, Cw and LCF (see the module docstring)."""
 
     kind = "particulars"
-    _FINE = np.unique(np.concatenate([np.linspace(0.0, 1.0, 2001), 1.0 - np.geomspace(1e-12, 1.0, 2001)]))[::-1]
+    # return_index: numpy 2's plain unique checks for a masked array and so imports numpy.ma (15 ms at start-up)
+    _FINE = np.unique(np.concatenate([np.linspace(0.0, 1.0, 2001), 1.0 - np.geomspace(1e-12, 1.0, 2001)]),
+                      return_index=True)[0][::-1]
 
     def __init__(self, L, B, d, Cb, Cw, lcf=0.0, Cm=None):
         pre = Problems()

@@ -40,6 +40,26 @@ def _wave_panel_integrals(sec: SectionData, k0: np.ndarray, beta: np.ndarray):
     }
 
 
+def distinct_waves(k0: np.ndarray, beta: np.ndarray):
+    """The incident waves as the panel integrals see them, (k0, k0 sin β), once each: (first (n_u,), inv (n_c,)).
+
+    Speeds share a wave, and so do headings β and 180° − β where sin β has the same bits; rows are compared
+    bit for bit, so each condition gets exactly the values of its own evaluation.
+    """
+    k0 = np.asarray(k0, dtype=float)
+    rows = np.ascontiguousarray(np.stack([k0, k0 * np.sin(beta)], axis=1)).view(np.int64)
+    _, first, inv = np.unique(rows, axis=0, return_index=True, return_inverse=True)
+    return first, np.asarray(inv).ravel()
+
+
+def wave_integrals_by_condition(sec: SectionData, k0: np.ndarray, beta: np.ndarray):
+    """:func:`_wave_panel_integrals` of every condition, each distinct wave once (:func:`distinct_waves`):
+    a function of condition indices returning their dict of (n, n_sec, N) arrays."""
+    first, inv = distinct_waves(k0, beta)
+    w = _wave_panel_integrals(sec, np.asarray(k0, dtype=float)[first], np.asarray(beta, dtype=float)[first])
+    return lambda idx: {key: v[inv[idx]] for key, v in w.items()}
+
+
 def _along_x(S: np.ndarray, sec: SectionData, k0: np.ndarray, beta: np.ndarray) -> np.ndarray:
     """``∫ e^{iℓx} S_j(x) dx`` by Simpson's rule, ℓ = −k0 cosβ (4). S: (n_c, n_sec, n_j) -> (n_c, n_j)."""
     ell = -k0 * np.cos(beta)
@@ -100,15 +120,16 @@ def froude_krylov_n1_closed(sec: SectionData, k0, beta, rho: float, g: float) ->
     centre plane), with F = z φ₁(k0 z) and z² φ₂(k0 z) (the z-antiderivatives of e^{−k0 z}, z e^{−k0 z}
     from z = 0), evaluated on the panels' Gauss points.
     """
-    kz = k0[:, None, None, None]
-    ky = (k0 * np.sin(beta))[:, None, None, None]
+    first, inv = distinct_waves(k0, beta)  # the area integrals A once per distinct (k0, k0 sin β)
+    kz = k0[first][:, None, None, None]
+    ky = (k0 * np.sin(beta))[first][:, None, None, None]
     z, y = sec.zq[None], sec.yq[None]  # (1, n_sec, N, q)
-    u = kz * z  # (n_c, n_sec, N, q)
+    u = kz * z  # (n_u, n_sec, N, q)
     w = 2.0 * sec.wq * sec.nz[..., None]  # both halves, n_z ds
     f1 = z * _phi1(u) * w
     f2 = z * z * _phi2(u) * w
     c, s = np.cos(ky * y), np.sin(ky * y)
-    A = np.stack([(f1 * c).sum((-1, -2)), (f2 * c).sum((-1, -2)), 1j * (f1 * s * y).sum((-1, -2))], -1)
+    A = np.stack([(f1 * c).sum((-1, -2)), (f2 * c).sum((-1, -2)), 1j * (f1 * s * y).sum((-1, -2))], -1)[inv]
     ell = -k0 * np.cos(beta)
     ph = 1j * ell[:, None] * np.exp(1j * ell[:, None] * sec.x[None, :]) * sec.wx[None, :]  # (n_c, n_sec)
     return rho * g * np.einsum("cs,csj->cj", ph, A)

@@ -352,8 +352,8 @@ class _Plan:
     its peak): every step is elementwise in the combination or sums over nodes, Fourier terms or stations
     only, and the evaluator's small-|k| switch is taken over both methods' strengths as when all four are
     evaluated together; but numpy's complex products take a vectorised or a scalar loop by array size and
-    aliasing, so the last bits can differ (tests/test_farfield_batch.py; docs/farfield.md, "Batch
-    independence"). Whatever is evaluated first is kept: a result's values do not change as more is read.
+    aliasing, so the last bits can differ (tests/test_farfield_batch.py;
+    docs/farfield.md, "Batch independence"). What is evaluated first is kept: values never change later.
     """
 
     out: dict

@@ -26,6 +26,7 @@ import numpy as np
 
 from . import constants
 from .errors import Cancelled, InputError
+from .memory import keep_freed_memory
 from .model import Conditions, Progress, StripOptions
 from .results import ConditionGrid, StripResult
 from .strip import exciting, radiation, restoring, to_g
@@ -155,6 +156,7 @@ def prepare(hull, conditions, options=None, rho=None, g=None) -> StripPlan:
     encounter frequency ω = ω0 − k0 U cosβ of seed 001 (3); ω = 0 ((N.4)) fails here with its reason.
     Raises engine.InputError naming every bad field.
     """
+    keep_freed_memory()  # issue 14: large freed arrays reused, not faulted in anew (engine/memory.py)
     _check(hull, conditions, options)
     options = StripOptions() if options is None else options
     rho, g = constants.resolve(hull.rho if rho is None else rho, g)

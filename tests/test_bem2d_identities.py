@@ -395,6 +395,12 @@ def test_solves_on_a_helper_thread_give_the_same_bits(monkeypatch):
     real = solver._solve_one_thread
     monkeypatch.setattr(solver, "_solve_one_thread", lambda *a: calls.append(a[0].shape[0]) or real(*a))
     monkeypatch.setattr(solver, "_SPLIT_MIN", 0)
+    import threading
+
+    where = []  # and the radiation Kochin functions go to the helper while this thread does the diffraction's
+    real_koch = solver.radiation_kochin
+    monkeypatch.setattr(solver, "radiation_kochin",
+                        lambda *a: where.append(threading.current_thread().name) or real_koch(*a))
     runs = {}
     for threaded in (False, True):
         monkeypatch.setattr(solver, "use_parallel", lambda t=threaded: t)
@@ -403,5 +409,7 @@ def test_solves_on_a_helper_thread_give_the_same_bits(monkeypatch):
         runs[threaded] = solve_batch(pn, K, k0=K, beta=beta)
         runs[(threaded, "calls")] = len(calls)
     assert runs[(True, "calls")] > runs[(False, "calls")]  # the threaded run did split its stacks
+    main = threading.main_thread().name
+    assert main in where and any(w.startswith("seasheet-helper") for w in where)
     for name in ("phi", "phi7c", "phi7s", "added_mass", "damping", "kochin", "kochin7"):
         assert np.array_equal(getattr(runs[True], name), getattr(runs[False], name)), name

@@ -100,13 +100,15 @@ class KochinEvaluator:
         return self.panels.coefficients(y)
 
     def switch(self, coef):
-        """k_sw (n_cond,): below it :meth:`evaluate` uses the per-panel moments; coef (n_cond, …, 4, P, 3).
+        """The panel-end jumps D of ``coef`` (n_cond, …, 4, n_b, 3) (:meth:`Panels.jumps`) and k_sw (n_cond,):
+        below k_sw :meth:`evaluate` uses the per-panel moments; coef (n_cond, …, 4, P, 3).
 
         The panel-end form's round-off is ≈ 2e-16 (Σ|D2|/|k|³ + Σ|D1|/k²) against the result's scale
         Σ|c0|·H; k_sw keeps it below ~1e-13, taken over every function in ``coef``.
         """
         cf = coef.reshape(coef.shape[0], -1, self.panels.H.size, 3)  # (n, F, P, 3)
-        return self._switch(cf, self.panels.jumps(cf))
+        D = self.panels.jumps(cf)
+        return D.reshape(coef.shape[:-2] + D.shape[-2:]), self._switch(cf, D)
 
     def _switch(self, cf, D):
         pan = self.panels
@@ -117,21 +119,22 @@ class KochinEvaluator:
             k_sw = np.maximum((2.2e-3 * d2 / scale) ** (1 / 3), (2.2e-3 * d1 / scale) ** 0.5)  # 2.2e-16 / 1e-13
         return np.where(np.isfinite(k_sw), np.minimum(k_sw, SMALL_KH / pan.H.min()), SMALL_KH / pan.H.min())
 
-    def evaluate(self, coef, k, k_sw=None):
+    def evaluate(self, coef, k, k_sw=None, jumps=None):
         """[C, Ŝ, C', Ŝ'] at k: coef (n_cond, …, 4, P, 3), k (n_cond, n_k) → (n_cond, …, 4, n_k).
 
         The panel-end form of :meth:`Panels.jumps` (one exponential per panel end and a matrix product)
         is used except at |k| < k_sw, where its 1/k³ terms would cancel to more than ~1e-13 of the
         result: there the per-panel moments with their Taylor branch (A.12)-(A.16). ``k_sw`` (n_cond,):
         :meth:`switch` of a larger set of coefficients that this is a part of (None: of ``coef``), so that
-        a part evaluates to the same bits as it does within the whole.
+        a part evaluates to the same bits as it does within the whole; ``jumps``: :meth:`switch`'s D of
+        ``coef`` itself (they do not depend on k), or None to compute them.
         """
         pan = self.panels
         n, n_k = k.shape
         lead = coef.shape[1:-2]  # (…, 4)
         cf = coef.reshape(n, -1, pan.H.size, 3)  # (n, F, P, 3)
         F = cf.shape[1]
-        D = pan.jumps(cf)  # (n, F, n_b, 3)
+        D = pan.jumps(cf) if jumps is None else jumps.reshape(n, F, -1, 3)  # (n, F, n_b, 3)
         if k_sw is None:
             k_sw = self._switch(cf, D)
         small = np.abs(k) < k_sw[:, None]  # (n, n_k)

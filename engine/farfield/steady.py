@@ -398,14 +398,14 @@ def _evaluate(plan: _Plan, combos):
         nu = nu_all[loc]
         coef_d = ev.coefficients(Dq[sel], Dm[sel])  # (n, 2 methods, 4 funcs, P, 3)
         coef_r = ev.coefficients(Rq[sel], Rm[sel])
-        sw_d, sw_r = ev.switch(coef_d), ev.switch(coef_r)  # over both methods, as when all are evaluated
-        coef_d, coef_r = coef_d[:, methods], coef_r[:, methods]
+        (jd, sw_d), (jr, sw_r) = ev.switch(coef_d), ev.switch(coef_r)  # k_sw over both methods, as when all four
+        coef_d, coef_r, jd, jr = coef_d[:, methods], coef_r[:, methods], jd[:, methods], jr[:, methods]
         el = ell[sel][:, None]
         kH = (w.k0 * np.cos(w.beta))[:, None]
 
         def kochin(kk):  # [C, Ŝ, C′, Ŝ′] of the combinations at kk: (n, combos, 4 funcs, n_k)
-            d = ev.evaluate(coef_d, kk + el, sw_d)  # diffraction: σ7, μ7 under e^{i(k+ℓ)x}
-            r = ev.evaluate(coef_r, kk, sw_r)
+            d = ev.evaluate(coef_d, kk + el, sw_d, jd)  # diffraction: σ7, μ7 under e^{i(k+ℓ)x}
+            r = ev.evaluate(coef_r, kk, sw_r, jr)
             return d[:, meth] + np.where(free[None, :, None, None], r[:, meth], 0.0)
 
         kf = kochin(k)

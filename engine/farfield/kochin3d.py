@@ -141,16 +141,11 @@ class KochinEvaluator:
         ks = np.where(small, 1.0, k)
         Dt = np.ascontiguousarray(np.moveaxis(D, 3, 1)).reshape(n, 3 * F, pan.boundaries.size)  # (n, 3F, n_b)
         out = _panel_end_sums(Dt, np.ascontiguousarray(ks, dtype=float), pan.boundaries)  # (n, F, n_k)
-        m_c = small.sum(axis=1)  # small-|k| nodes per condition, gathered to the front of a padded block
-        m = int(m_c.max(initial=0))
-        if m:
-            order = np.argsort(~small, axis=1, kind="stable")[:, :m]  # (n, m)
-            kk = np.take_along_axis(k, order, axis=1)
-            valid = np.arange(m)[None, :] < m_c[:, None]
-            mom = pan.moments(np.where(valid, kk, 0.0)).reshape(n, m, -1)  # (n, m, P·3)
-            res = _stacked_matmul(cf.reshape(n, F, -1), np.ascontiguousarray(np.swapaxes(mom, 1, 2)))  # (n, F, m)
-            ci, si = np.nonzero(valid)
-            out[ci, :, order[ci, si]] = res[ci, :, si]
+        ci, qi = np.nonzero(small)  # the small-|k| nodes: their condition and node
+        if ci.size:
+            mom = pan.moments(k[ci, qi]).reshape(ci.size, -1, 1)  # (n_small, P·3, 1)
+            res = _stacked_matmul(cf.reshape(n, F, -1)[ci], mom)  # (n_small, F, 1)
+            out[ci, :, qi] = res[..., 0]
         return out.reshape((n,) + lead + (n_k,))
 
 

@@ -371,7 +371,19 @@ HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, c
             } else {
                 for (int64_t j = 0; j < nb; j++) E[j] = C(cos(kk * b[j]), sin(kk * b[j]));
             }
-            for (int64_t r = 0; r < 3 * F; r++) {
+            int64_t r = 0;
+            for (; r + 4 <= 3 * F; r += 4) {  /* four rows at once: independent sums the processor overlaps */
+                cplx a0 = C(0.0, 0.0), a1 = C(0.0, 0.0), a2 = C(0.0, 0.0), a3 = C(0.0, 0.0);
+                const cplx *w0 = Di + r * nb, *w1 = w0 + nb, *w2 = w1 + nb, *w3 = w2 + nb;
+                for (int64_t j = 0; j < nb; j++) {
+                    a0 = cadd(a0, cmul(w0[j], E[j]));
+                    a1 = cadd(a1, cmul(w1[j], E[j]));
+                    a2 = cadd(a2, cmul(w2[j], E[j]));
+                    a3 = cadd(a3, cmul(w3[j], E[j]));
+                }
+                G[r] = a0; G[r + 1] = a1; G[r + 2] = a2; G[r + 3] = a3;
+            }
+            for (; r < 3 * F; r++) {
                 cplx acc = C(0.0, 0.0);
                 const cplx *row = Di + r * nb;
                 for (int64_t j = 0; j < nb; j++) acc = cadd(acc, cmul(row[j], E[j]));

@@ -355,14 +355,71 @@ void seasheet_stacked_matmul(const cplx *a, const cplx *b, cplx *out, int64_t n,
  * for k = k[i, q]; e^{ik b_j} from (cos, sin) of k b_0, then a running product by e^{ik d} when the b_j are
  * equally spaced (uniform = 1, d their spacing), else (cos, sin) of k b_j each. Dt (n, 3F, nb), k (n, nk),
  * out (n, F, nk); one thread (the far field's batches are its parallelism). */
+/* four nodes at a time in vector lanes (GCC's vector extension: each lane does the scalar operations, no
+ * fused multiply-add under -ffp-contract=off), each lane the operations of the one-node loop below */
+typedef double v4 __attribute__((vector_size(32)));
+
+static inline __attribute__((always_inline)) void kochin_ends_4(const cplx *Di, const double *kq, const double *b, cplx *out, int64_t F, int64_t nb,
+                          int64_t nk, int64_t uniform, double d, v4 *Er, v4 *Ei, v4 *Gr, v4 *Gi) {
+    v4 kv = {kq[0], kq[1], kq[2], kq[3]};
+    if (uniform) {
+        v4 sr, si;
+        for (int l = 0; l < 4; l++) {
+            Er[0][l] = cos(kq[l] * b[0]);
+            Ei[0][l] = sin(kq[l] * b[0]);
+            sr[l] = cos(kq[l] * d);
+            si[l] = sin(kq[l] * d);
+        }
+        for (int64_t j = 1; j < nb; j++) {  /* cmul(E[j-1], st) */
+            Er[j] = Er[j - 1] * sr - Ei[j - 1] * si;
+            Ei[j] = Er[j - 1] * si + Ei[j - 1] * sr;
+        }
+    } else {
+        for (int64_t j = 0; j < nb; j++)
+            for (int l = 0; l < 4; l++) {
+                Er[j][l] = cos(kq[l] * b[j]);
+                Ei[j][l] = sin(kq[l] * b[j]);
+            }
+    }
+    for (int64_t r = 0; r < 3 * F; r++) {  /* cadd(acc, cmul(row[j], E[j])) */
+        const cplx *row = Di + r * nb;
+        v4 ar = {0.0, 0.0, 0.0, 0.0}, ai = {0.0, 0.0, 0.0, 0.0};
+        for (int64_t j = 0; j < nb; j++) {
+            double dr = row[j].re, di = row[j].im;
+            ar = ar + (dr * Er[j] - di * Ei[j]);
+            ai = ai + (dr * Ei[j] + di * Er[j]);
+        }
+        Gr[r] = ar;
+        Gi[r] = ai;
+    }
+    v4 ri = -1.0 / kv;  /* rr = (0, -1/k) */
+    for (int64_t f = 0; f < F; f++) {
+        /* o = csub(cmul(G2, rr), G1); o = cmul(cadd(cmul(o, rr), G0), rr), cmul(z, rr) = (z.re*0 - z.im*ri, z.re*ri + z.im*0) */
+        v4 g2r = Gr[2 * F + f], g2i = Gi[2 * F + f];
+        v4 orr = (g2r * 0.0 - g2i * ri) - Gr[F + f], oi = (g2r * ri + g2i * 0.0) - Gi[F + f];
+        v4 tr = (orr * 0.0 - oi * ri) + Gr[f], ti = (orr * ri + oi * 0.0) + Gi[f];
+        v4 fr = tr * 0.0 - ti * ri, fi = tr * ri + ti * 0.0;
+        for (int l = 0; l < 4; l++) out[f * nk + l] = C(fr[l], fi[l]);
+    }
+}
+
 HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, cplx *out, int64_t n, int64_t F,
                          int64_t nb, int64_t nk, int64_t uniform, double d) {
     cplx *E = (cplx *)malloc((size_t)(nb + 3 * F) * sizeof(cplx));
-    if (!E) return 1;
+    v4 *V = (v4 *)aligned_alloc(32, (size_t)(2 * nb + 6 * F) * sizeof(v4));
+    if (!E || !V) {
+        free(E);
+        free(V);
+        return 1;
+    }
     cplx *G = E + nb;
     for (int64_t i = 0; i < n; i++) {
         const cplx *Di = Dt + i * 3 * F * nb;
-        for (int64_t q = 0; q < nk; q++) {
+        int64_t q = 0;
+        for (; q + 4 <= nk; q += 4)
+            kochin_ends_4(Di, k + i * nk + q, b, out + i * F * nk + q, F, nb, nk, uniform, d, V, V + nb, V + 2 * nb,
+                          V + 2 * nb + 3 * F);
+        for (; q < nk; q++) {
             double kk = k[i * nk + q];
             if (uniform) {
                 E[0] = C(cos(kk * b[0]), sin(kk * b[0]));
@@ -371,19 +428,7 @@ HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, c
             } else {
                 for (int64_t j = 0; j < nb; j++) E[j] = C(cos(kk * b[j]), sin(kk * b[j]));
             }
-            int64_t r = 0;
-            for (; r + 4 <= 3 * F; r += 4) {  /* four rows at once: independent sums the processor overlaps */
-                cplx a0 = C(0.0, 0.0), a1 = C(0.0, 0.0), a2 = C(0.0, 0.0), a3 = C(0.0, 0.0);
-                const cplx *w0 = Di + r * nb, *w1 = w0 + nb, *w2 = w1 + nb, *w3 = w2 + nb;
-                for (int64_t j = 0; j < nb; j++) {
-                    a0 = cadd(a0, cmul(w0[j], E[j]));
-                    a1 = cadd(a1, cmul(w1[j], E[j]));
-                    a2 = cadd(a2, cmul(w2[j], E[j]));
-                    a3 = cadd(a3, cmul(w3[j], E[j]));
-                }
-                G[r] = a0; G[r + 1] = a1; G[r + 2] = a2; G[r + 3] = a3;
-            }
-            for (; r < 3 * F; r++) {
+            for (int64_t r = 0; r < 3 * F; r++) {
                 cplx acc = C(0.0, 0.0);
                 const cplx *row = Di + r * nb;
                 for (int64_t j = 0; j < nb; j++) acc = cadd(acc, cmul(row[j], E[j]));
@@ -398,6 +443,7 @@ HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, c
         }
     }
     free(E);
+    free(V);
     return 0;
 }
 

@@ -136,7 +136,7 @@ def kochin_ends_cases():
     # the far field's panel-end sums: equally spaced panel ends (the running product) and unequal ones
     rng = np.random.default_rng(17)
     Dt = rng.normal(size=(3, 12, 7)) + 1j * rng.normal(size=(3, 12, 7))
-    kk = rng.uniform(-60.0, 60.0, size=(3, 40))
+    kk = rng.uniform(-60.0, 60.0, size=(3, 42))  # four-node blocks and a remainder of two
     return {"uniform": (Dt, kk, np.linspace(-1.0, 1.0, 7), True),
             "unequal": (Dt, kk, np.sort(rng.uniform(-1.0, 1.0, 7)), False)}
 

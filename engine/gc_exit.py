@@ -5,7 +5,12 @@ tracks (type registries, typing templates, LLVM wrappers) and that live until th
 interpreter's finalisation runs full collections, and each walks all of them: a fresh process doing
 PDStrip's Wigley work spent 0.41-0.45 s in its exit (benchmarks/profile.md, "Round three").
 
-``register()`` is called by the modules that import numba. Its handler runs after every atexit handler
+Without numba the exit still walked the run's objects: PDStrip's work with the compiled C kernels spent
+0.06-0.09 s between its last statement and the end of the process, 0.03 s with the handler (0.02 s is the
+floor of ``os._exit``; benchmarks/profile.md, "Round four").
+
+``register()`` is called by the modules that import numba and by every strip run (engine.pipeline.prepare).
+Its handler runs after every atexit handler
 registered later (atexit is last in, first out), i.e. after the program's own: ``gc.collect()`` finalises
 the garbage cycles there are (their ``__del__`` methods run as they would have), then ``gc.freeze()``
 moves the survivors, objects still reachable at exit, to the permanent generation, which the final

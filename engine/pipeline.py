@@ -26,6 +26,7 @@ import numpy as np
 
 from . import constants
 from .errors import Cancelled, InputError
+from .gc_exit import register as register_exit_collect
 from .memory import keep_freed_memory
 from .model import Conditions, Progress, StripOptions
 from .results import ConditionGrid, StripResult
@@ -157,6 +158,7 @@ def prepare(hull, conditions, options=None, rho=None, g=None) -> StripPlan:
     Raises engine.InputError naming every bad field.
     """
     keep_freed_memory()  # issue 14: large freed arrays reused, not faulted in anew (engine/memory.py)
+    register_exit_collect()  # issue 14: a cheap interpreter exit (engine/gc_exit.py)
     _check(hull, conditions, options)
     options = StripOptions() if options is None else options
     rho, g = constants.resolve(hull.rho if rho is None else rho, g)

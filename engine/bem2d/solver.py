@@ -493,22 +493,26 @@ def _solve_part(prep, K, k0, beta, finite, least_squares, grid=None):
     phi_u = np.empty((nu, ns, 4, N), complex)
     phi_u[:, :, 0], phi_u[:, :, 2] = xs[..., 0], xs[..., 1]
     phi_u[:, :, 1], phi_u[:, :, 3] = xa[..., 0], xa[..., 1]
-    # the radiation Kochin functions on the helper thread while this one does the rest (the same bits)
-    later = None
-    if finite and use_parallel():
-        later = native.helper_thread().submit(radiation_kochin, prep.y, prep.z, prep.n, phi_u, uK)
-    # ∫ φ_k n_j ds over the whole contour: twice the starboard sum within each symmetry class
-    wD = 2.0 * prep.D[None, :, :, None]
-    R = np.zeros((nu, ns, 4, 4), complex)
-    Rs = np.einsum("snj,fsnk->fsjk", prep.nj_sym, xs[..., :2] * wD)
-    Ra = np.einsum("snj,fsnk->fsjk", prep.nj_anti, xa[..., :2] * wD)
-    for a, ja in enumerate((0, 2)):
-        for b, jb in enumerate((0, 2)):
-            R[:, :, ja, jb] = Rs[:, :, a, b]
-    for a, ja in enumerate((1, 3)):
-        for b, jb in enumerate((1, 3)):
-            R[:, :, ja, jb] = Ra[:, :, a, b]
-    out = {"phi": phi_u[inv], "R": R[inv]}
+
+    def radiation_part():
+        # ∫ φ_k n_j ds over the whole contour: twice the starboard sum within each symmetry class
+        wD = 2.0 * prep.D[None, :, :, None]
+        R = np.zeros((nu, ns, 4, 4), complex)
+        Rs = np.einsum("snj,fsnk->fsjk", prep.nj_sym, xs[..., :2] * wD)
+        Ra = np.einsum("snj,fsnk->fsjk", prep.nj_anti, xa[..., :2] * wD)
+        for a, ja in enumerate((0, 2)):
+            for b, jb in enumerate((0, 2)):
+                R[:, :, ja, jb] = Rs[:, :, a, b]
+        for a, ja in enumerate((1, 3)):
+            for b, jb in enumerate((1, 3)):
+                R[:, :, ja, jb] = Ra[:, :, a, b]
+        koch = radiation_kochin(prep.y, prep.z, prep.n, phi_u, uK) if finite else np.zeros((nu, ns, 4), complex)
+        return R, koch
+
+    # the radiation integrals and Kochin functions on the helper thread while this one does the diffraction's
+    # (the same computations wherever they run, so the same bits)
+    later = native.helper_thread().submit(radiation_part) if finite and use_parallel() else None
+    out = {"phi": phi_u[inv]}
     try:
         if diffraction:
             p7c, p7s = xs[inv, :, :, 2 + slot], xa[inv, :, :, 2 + slot]  # (nk, ns, N)
@@ -518,11 +522,8 @@ def _solve_part(prep, K, k0, beta, finite, least_squares, grid=None):
             else:
                 out["kochin7"] = np.zeros((nk, ns, 2), complex)
     finally:
-        if later is not None:
-            koch = later.result()
-    if later is None:
-        koch = radiation_kochin(prep.y, prep.z, prep.n, phi_u, uK) if finite else np.zeros((nu, ns, 4), complex)
-    out["kochin"] = koch[inv]
+        R, koch = later.result() if later is not None else radiation_part()
+    out["R"], out["kochin"] = R[inv], koch[inv]
     bad = bad_u[inv] | ~np.all(np.isfinite(out["phi"]), axis=(1, 2, 3))
     if diffraction:
         bad |= ~np.all(np.isfinite(out["phi7c"]) & np.isfinite(out["phi7s"]), axis=(1, 2))

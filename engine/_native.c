@@ -20,6 +20,10 @@
 
 typedef struct { double re, im; } cplx;
 
+/* four doubles in vector lanes (GCC's vector extension): each lane does the scalar operations, in the same order,
+ * with no fused multiply-add (-ffp-contract=off), so a lane gives the bits of the one-value code */
+typedef double v4 __attribute__((vector_size(32)));
+
 /* The hottest loops are also compiled for x86-64-v3 and picked at load time where the processor has it: the
  * same IEEE operations, with SSE4.1's rounding instructions for ceil and the VEX encoding (about 0.75 of the
  * assembly's time, benchmarks/profile.md "Round four"). Without the vectoriser: GCC 12 turns the complex
@@ -166,29 +170,27 @@ static inline cplx point(double x, double y, const cplx *taylor, const double *s
 
 /* f(u_i) for n points: the table points' Horner sums four at a time (four independent chains the processor
  * overlaps; every point gets the operations of table_point), the others by rest_point. row, h: n work slots. */
-static void points(const cplx *u, cplx *out, int64_t n, const cplx *taylor, const double *small, const double *asym,
-                   int64_t *row, cplx *h, int64_t *at) {
+static inline __attribute__((always_inline)) void points(const cplx *u, cplx *out, int64_t n, const cplx *taylor,
+                                                          const double *small, const double *asym, int64_t *row,
+                                                          cplx *h, int64_t *at) {
     int64_t m = 0;
     for (int64_t i = 0; i < n; i++) {
         if (table_index(u[i].re, u[i].im, &row[m], &h[m])) at[m++] = i;
         else out[i] = rest_point(u[i].re, u[i].im, small, asym);
     }
     int64_t q = 0;
-    for (; q + 4 <= m; q += 4) {
+    for (; q + 4 <= m; q += 4) {  /* four points in vector lanes: r = cadd(cmul(r, h), t[k]) in each */
         const cplx *t0 = taylor + row[q] * (DEG + 1), *t1 = taylor + row[q + 1] * (DEG + 1);
         const cplx *t2 = taylor + row[q + 2] * (DEG + 1), *t3 = taylor + row[q + 3] * (DEG + 1);
-        cplx h0 = h[q], h1 = h[q + 1], h2 = h[q + 2], h3 = h[q + 3];
-        cplx r0 = t0[DEG], r1 = t1[DEG], r2 = t2[DEG], r3 = t3[DEG];
+        v4 hr = {h[q].re, h[q + 1].re, h[q + 2].re, h[q + 3].re}, hi = {h[q].im, h[q + 1].im, h[q + 2].im, h[q + 3].im};
+        v4 rr = {t0[DEG].re, t1[DEG].re, t2[DEG].re, t3[DEG].re}, ri = {t0[DEG].im, t1[DEG].im, t2[DEG].im, t3[DEG].im};
         for (int k = DEG - 1; k >= 0; k--) {
-            r0 = cadd(cmul(r0, h0), t0[k]);
-            r1 = cadd(cmul(r1, h1), t1[k]);
-            r2 = cadd(cmul(r2, h2), t2[k]);
-            r3 = cadd(cmul(r3, h3), t3[k]);
+            v4 pr = rr * hr - ri * hi, pi = rr * hi + ri * hr;
+            v4 tr = {t0[k].re, t1[k].re, t2[k].re, t3[k].re}, ti = {t0[k].im, t1[k].im, t2[k].im, t3[k].im};
+            rr = pr + tr;
+            ri = pi + ti;
         }
-        out[at[q]] = table_side(r0, u[at[q]].im);
-        out[at[q + 1]] = table_side(r1, u[at[q + 1]].im);
-        out[at[q + 2]] = table_side(r2, u[at[q + 2]].im);
-        out[at[q + 3]] = table_side(r3, u[at[q + 3]].im);
+        for (int l = 0; l < 4; l++) out[at[q + l]] = table_side(C(rr[l], ri[l]), u[at[q + l]].im);
     }
     for (; q < m; q++) {
         const cplx *t = taylor + row[q] * (DEG + 1);
@@ -355,9 +357,7 @@ void seasheet_stacked_matmul(const cplx *a, const cplx *b, cplx *out, int64_t n,
  * for k = k[i, q]; e^{ik b_j} from (cos, sin) of k b_0, then a running product by e^{ik d} when the b_j are
  * equally spaced (uniform = 1, d their spacing), else (cos, sin) of k b_j each. Dt (n, 3F, nb), k (n, nk),
  * out (n, F, nk); one thread (the far field's batches are its parallelism). */
-/* four nodes at a time in vector lanes (GCC's vector extension: each lane does the scalar operations, no
- * fused multiply-add under -ffp-contract=off), each lane the operations of the one-node loop below */
-typedef double v4 __attribute__((vector_size(32)));
+/* four nodes at a time in vector lanes (v4), each lane the operations of the one-node loop below */
 
 static inline __attribute__((always_inline)) void kochin_ends_4(const cplx *Di, const double *kq, const double *b, cplx *out, int64_t F, int64_t nb,
                           int64_t nk, int64_t uniform, double d, v4 *Er, v4 *Ei, v4 *Gr, v4 *Gi) {

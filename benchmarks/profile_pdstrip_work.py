@@ -16,7 +16,8 @@ engine's stage functions with timers (exclusive times: a stage's children are su
 import anywhere counts as "imports", a numba dispatcher's first-call compile or cache load as "numba
 load". What no timer covers inside the work is "Python overhead". The parent measures the child's
 whole wall time; "interpreter start and exit" is what the child cannot see of it.
-Medians and minima over ``--runs`` children; the load average is printed beside them.
+Medians and minima over ``--runs`` children; the load average is printed beside them. SeaSheet's modules are
+byte-compiled first, as in benchmarks/bench_pdstrip.py (``--no-compile`` skips it).
 """
 
 from __future__ import annotations
@@ -211,6 +212,7 @@ def main(argv=None):
     ap.add_argument("--child", action="store_true")
     ap.add_argument("--json", help="also write the raw runs to this file")
     ap.add_argument("--merge", nargs="+", metavar="JSON", help="print the table of saved --json files and exit")
+    ap.add_argument("--no-compile", action="store_true", help="do not byte-compile SeaSheet's modules first")
     args = ap.parse_args(argv)
     if args.merge:
         merge(args.merge)
@@ -218,6 +220,10 @@ def main(argv=None):
     if args.child:
         _child(args)
         return
+    if not args.no_compile:  # as pip leaves an install (benchmarks/bench_pdstrip.py says why)
+        from bench_pdstrip import COMPILE
+
+        subprocess.run([sys.executable, "-c", COMPILE], check=True)
     cmd = [sys.executable, os.path.abspath(__file__), "--child", "--wavelengths", str(args.wavelengths),
            "--grid", str(args.grid)]
     runs, loads = [], []

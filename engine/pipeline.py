@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from concurrent import futures
 from dataclasses import dataclass
 from typing import Any
 
@@ -29,6 +30,7 @@ from .errors import Cancelled, InputError
 from .gc_exit import register as register_exit_collect
 from .memory import keep_freed_memory
 from .model import Conditions, Progress, StripOptions
+from .native import helper_thread, spare_core
 from .results import ConditionGrid, StripResult
 from .strip import exciting, radiation, restoring, to_g
 from .strip.motions import mass_matrix, roll_damping, solve_motions, system_matrix
@@ -297,22 +299,8 @@ def solve_sections(plan: StripPlan):
     yield Progress(0, total, "2D sections")
     solve_batch = _solve_batch() if np.any(~plan.failed) else None
     waves = exciting.wave_integrals_by_condition(sec, k0, beta)  # each distinct incident wave once (all speeds)
-    for ic, idx in enumerate(plan.chunks):
-        if idx.size == 0:
-            continue
-        neg = omega[idx] < 0
-        # ω < 0: solve at |ω| for the conjugate incident wave (β + π) and conjugate (encounter.py)
-        beta_solve = np.where(neg, beta[idx] + np.pi, beta[idx])
-        K = omega[idx] ** 2 / g
-        try:
-            sol = solve_batch(plan.panels, K, k0=k0[idx], beta=beta_solve, irregular=options.irregular_frequencies,
-                              **({} if plan.k_grid is None else {"k_grid": plan.k_grid}))
-        except InputError:
-            raise
-        except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
-            # the batch failed as a whole: retry its conditions one by one so one bad entry costs only itself
-            sol = _one_by_one(solve_batch, plan.panels, K, k0[idx], beta_solve, options.irregular_frequencies, exc)
 
+    def forces(idx, sol, neg):  # one chunk's sectional forces and Kochin functions: writes its rows
         phi, phi7c, phi7s = _conj(sol.phi, neg), _conj(sol.phi7c, neg), _conj(sol.phi7s, neg)
         om, om0, kk, bb, uu = omega[idx], omega0[idx], k0[idx], beta[idx], U[idx]
         Qc = radiation.section_coefficients(phi, sec, rho)
@@ -328,12 +316,40 @@ def solve_sections(plan: StripPlan):
         koch[idx] = _conj(sol.kochin, neg)
         koch7[idx] = _conj(sol.kochin7, neg)
         koch7n[idx] = _conj(sol.kochin7_nsm, neg)
-        bad = np.asarray(getattr(sol, "failed", np.zeros(idx.size, bool)), bool)
-        reason = getattr(sol, "reason", "2D solver reported no solution at this encounter frequency")
-        for c in idx[bad]:
-            failures.append((_index(c, shape), reason))
-        failed[idx[bad]] = True
-        yield Progress(ic + 1, total, "2D sections")
+
+    # a chunk's forces go to the helper thread while this one assembles the next chunk's matrices (each chunk
+    # writes its own rows, the same computation wherever it runs: the same bits)
+    pending = []
+    try:
+        for ic, idx in enumerate(plan.chunks):
+            if idx.size == 0:
+                continue
+            neg = omega[idx] < 0
+            # ω < 0: solve at |ω| for the conjugate incident wave (β + π) and conjugate (encounter.py)
+            beta_solve = np.where(neg, beta[idx] + np.pi, beta[idx])
+            K = omega[idx] ** 2 / g
+            try:
+                sol = solve_batch(plan.panels, K, k0=k0[idx], beta=beta_solve, irregular=options.irregular_frequencies,
+                                  **({} if plan.k_grid is None else {"k_grid": plan.k_grid}))
+            except InputError:
+                raise
+            except (np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
+                # the batch failed as a whole: retry its conditions one by one so one bad entry costs only itself
+                sol = _one_by_one(solve_batch, plan.panels, K, k0[idx], beta_solve, options.irregular_frequencies, exc)
+            if ic < len(plan.chunks) - 1 and spare_core():
+                pending.append(helper_thread().submit(forces, idx, sol, neg))
+            else:
+                forces(idx, sol, neg)
+            bad = np.asarray(getattr(sol, "failed", np.zeros(idx.size, bool)), bool)
+            reason = getattr(sol, "reason", "2D solver reported no solution at this encounter frequency")
+            for c in idx[bad]:
+                failures.append((_index(c, shape), reason))
+            failed[idx[bad]] = True
+            yield Progress(ic + 1, total, "2D sections")
+        for f in pending:
+            f.result()  # raises what a chunk's forces raised
+    finally:
+        futures.wait(pending)  # a cancelled run leaves nothing writing behind it
     return SectionSolutions(Q=Q, fk=FK, scattering=SC, kochin=koch, kochin7=koch7, kochin7_nsm=koch7n,
                             failed=failed, failures=tuple(failures))
 

@@ -2,8 +2,8 @@
 
 Measured in fresh processes by the minor page faults of touching a 48 MB array a second time after freeing
 the first: glibc's default maps a block above 32 MB (its largest moving threshold) from the system and
-returns it on free, so the second array faults its pages in again (hundreds of faults, numpy asking for huge
-pages); with the thresholds of engine.memory it takes the freed memory (none).
+returns it on free, so the second array faults its pages in again (one fault per 2 MB huge page at least, as
+numpy asks for huge pages); with the thresholds of engine.memory it takes the freed memory (none).
 """
 
 from __future__ import annotations
@@ -45,5 +45,7 @@ def test_a_strip_run_keeps_freed_memory_for_the_next_array():
     kept, applied = _faults(None)
     default, left = _faults("default")
     assert applied and not left
-    assert default >= 50  # the check can fail: glibc's default faults the pages in again
-    assert kept < 10 and kept < default / 10, (kept, default)
+    # the check can fail: glibc's default faults the pages in again, at least one fault per 2 MB huge page
+    # (numpy asks for huge pages; with 4 kB pages there are 12 288)
+    assert default >= 0.8 * (48 // 2), default
+    assert kept <= 2, (kept, default)

@@ -315,3 +315,17 @@ def test_table_is_the_band_by_band_table():
             wn = wn * (-1.0 / uu)
             assert np.array_equal(table[li][used][:, n], e * wn), (L, n)
         assert np.all(np.isnan(table[li][~used]))
+
+
+def test_the_cached_table_is_the_built_table(tmp_path, monkeypatch):
+    # issue 14: the Taylor table is kept in the package's __pycache__ between processes; what is loaded is the
+    # table built here, bit for bit, and a corrupt file is built anew (and replaced)
+    from seasheet.engine.bem2d import green as gm
+
+    built = gm._build_taylor_table()
+    assert np.array_equal(gm._TAYLOR, built.reshape(-1, gm._DEG + 1), equal_nan=True)
+    assert np.array_equal(gm._cached_taylor_table(), built, equal_nan=True)  # from the file now
+    files = list((Path(gm.__file__).parent / "__pycache__").glob("green-taylor-*.npy"))
+    assert files
+    monkeypatch.setattr(np, "load", lambda *a, **k: np.zeros(3))  # a file of the wrong shape
+    assert np.array_equal(gm._cached_taylor_table(), built, equal_nan=True)

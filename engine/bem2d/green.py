@@ -148,7 +148,43 @@ def _small_series_coefficients():
     return a
 
 
-_TAYLOR = _build_taylor_table().reshape(-1, _DEG + 1)  # (n_levels * 2Q * 4Q, DEG+1)
+def _cached_taylor_table():
+    """:func:`_build_taylor_table`, kept between processes in this package's ``__pycache__`` (issue 14).
+
+    The file is named by a hash of this module's source and numpy's version, so any change to either builds
+    the table anew; it is written to a temporary name and renamed, and a missing, unreadable or unwritable
+    file only means building it (24 ms, against 1 ms to load). np.save and np.load keep every bit
+    (tests/test_green.py::test_the_cached_table_is_the_built_table).
+    """
+    import hashlib
+    import os
+    from pathlib import Path
+
+    here = Path(__file__)
+    try:
+        tag = hashlib.sha1(here.read_bytes() + np.__version__.encode()).hexdigest()[:16]
+    except OSError:
+        return _build_taylor_table()
+    path = here.parent / "__pycache__" / f"green-taylor-{tag}.npy"
+    shape = (_NLEV, 2 * _Q, 4 * _Q, _DEG + 1)
+    try:
+        table = np.load(path, allow_pickle=False)
+        if table.shape == shape and table.dtype == np.complex128:
+            return table
+    except (OSError, ValueError):
+        pass
+    table = _build_taylor_table()
+    try:
+        path.parent.mkdir(exist_ok=True)
+        tmp = path.with_name(f"{path.stem}.{os.getpid()}.tmp.npy")
+        np.save(tmp, table)
+        os.replace(tmp, path)
+    except OSError:
+        pass
+    return table
+
+
+_TAYLOR = _cached_taylor_table().reshape(-1, _DEG + 1)  # (n_levels * 2Q * 4Q, DEG+1)
 _SMALL = _small_series_coefficients()
 _ASYM = np.array([(-1.0) ** n * math.factorial(n) for n in range(_NASYM)])
 

@@ -7,8 +7,8 @@
 PDStrip runs in a scratch copy of the input folder (it reads pdstrip.inp and geomet.out and writes its
 listings there). SeaSheet runs the same work (issue 14, from the notes that came with PDStrip's source: "the same work in
 SeaSheet") as one ``python -c`` process: import, the classic Wigley, ``solve_strip`` over 2 speeds × 13
-headings × 12 wavelengths and ``added_resistance("exact", "free")`` (the four far-field combinations are
-computed together). The runs alternate (PDStrip, SeaSheet[, the other tree]) ``--repeat`` times; printed:
+headings × 12 wavelengths and ``added_resistance("exact", "free")`` (that far-field combination; until issue 14's fourth round all
+four were computed together). The runs alternate (PDStrip, SeaSheet[, the other tree]) ``--repeat`` times; printed:
 the wall time of each whole process (median, min), the child's own time from its first import to its last
 steady force, the process's CPU time (user + sys, all threads: steadier than wall time on a shared machine),
 and the load average before each run. ``--python`` adds a second interpreter (another

@@ -6,7 +6,7 @@
 The work (issue 14, PDStrip's own Wigley input in SeaSheet's terms): the classic Wigley
 ``wigley_hull(100, 10, 6.25, c2=0, alpha=0, n_sections=22, KG=4, kxx=3.5, kyy=25, kzz=25)``, Fn 0 and
 5/√(9.81·100), headings 0-180° by 15°, 12 wavelengths λ/L 0.3-3 (312 conditions); ``solve_strip`` and then
-``added_resistance("exact", "free")`` (all four far-field combinations are computed together).
+``added_resistance("exact", "free")`` (that far-field combination; all four together before round four).
 ``--wavelengths 48`` uses 48 values log-spaced over the same span; ``--grid N`` passes
 ``StripOptions(frequency_grid=N)`` (where the tree has it).
 

@@ -49,3 +49,11 @@ def test_a_strip_run_with_its_steady_forces_loads_no_scipy_module_of_the_engine(
 
     assert _fresh(_RUN) == ("[]" if native.available() else "['numba', 'scipy.linalg']")
     assert _fresh(_RUN, kernels="numba") == "['numba', 'scipy.linalg']"
+
+
+def test_the_command_line_parser_loads_no_scipy():
+    # issue 14: `seasheet run` builds its parser first, with the seaway options of engine/seaway/cli.py; the
+    # seaway package imports scipy.integrate and scipy.special only where a spectrum needs them (0.4 s)
+    code = ("import sys\nfrom seasheet.engine import cli\ncli._parser()\n"
+            "print(sorted(m for m in ('scipy', 'scipy.integrate', 'scipy.special') if m in sys.modules))")
+    assert _fresh(code) == "[]"

@@ -17,7 +17,6 @@ import math
 from functools import lru_cache
 
 import numpy as np
-from scipy import integrate, special
 
 T1_OVER_TP = 1.0 / ((5.0 / 4.0) ** 0.25 * math.gamma(0.75))
 """T1/Tp of the Bretschneider shape, exact: 1/[(5/4)^¼ Γ(¾)] = 0.77177 (SEAWAY.md (3))."""
@@ -74,6 +73,8 @@ def jonswap_normalisation(gamma: float, sigma_a: float = 0.07, sigma_b: float = 
     def f(x):
         return 5.0 * x**-5 * math.exp(-1.25 * x**-4) * float(_jonswap_peak(np.float64(x), gamma, sigma_a, sigma_b))
 
+    from scipy import integrate  # on first use: scipy.integrate costs 0.2 s (the CLI's parser loads this module)
+
     parts = [integrate.quad(f, a, b, epsabs=0, epsrel=1e-12, limit=200)[0]
              for a, b in ((0.2, 0.9), (0.9, 1.0), (1.0, 1.1), (1.1, 3.0))]
     tail = integrate.quad(f, 3.0, np.inf, epsabs=0, epsrel=1e-12, limit=200)[0]
@@ -114,6 +115,8 @@ def ochi_hubble(omega, components):
     """Ochi-Hubble, SEAWAY.md (12): Σ_j ¼ [((4λj+1)/4) ωmj⁴]^λj / Γ(λj) · Hsj² ω^−(4λj+1) exp[−((4λj+1)/4)(ωmj/ω)⁴].
 
     ``components``: ((Hs_j m, ωm_j rad/s, λ_j), ...); Hs² = Σ Hs_j²; λ = 1 is Bretschneider (1)."""
+    from scipy import special  # on first use (see jonswap_normalisation)
+
     w, pos, ws = _positive(omega)
     out = np.zeros(np.shape(w))
     for hs, wm, lam in components:

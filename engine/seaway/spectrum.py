@@ -12,7 +12,6 @@ from dataclasses import dataclass, replace
 from functools import lru_cache
 
 import numpy as np
-from scipy import integrate
 
 from ..errors import InputError, Problems
 from . import spectra
@@ -41,6 +40,8 @@ def _shape_ratios(kind, gamma, sigma_a, sigma_b):
     (exact ones (3) for Bretschneider)."""
     if kind != "jonswap" or gamma == 1.0:
         return spectra.T1_OVER_TP, spectra.TZ_OVER_TP
+    from scipy import integrate  # on first use (engine/seaway/spectra.py says why)
+
     def s(x):
         return float(spectra.jonswap(x, 4.0, 2.0 * math.pi, gamma, sigma_a, sigma_b, "goda"))
     m = [sum(integrate.quad(lambda x, n=n: x**n * s(x), a, b, epsabs=0, epsrel=1e-11, limit=200)[0]
@@ -214,6 +215,8 @@ class Spectrum:
         peaks = sorted({wp} | {c[1] for c in self.components})
         edges = [omega_min] + [b for b in (0.5 * peaks[0], *peaks, 1.5 * peaks[-1], 4.0 * peaks[-1])
                                if omega_min < b < omega_max] + [omega_max]
+        from scipy import integrate  # on first use (engine/seaway/spectra.py says why)
+
         f = lambda w: w**n * float(self.density(w))  # noqa: E731
         return float(sum(integrate.quad(f, a, b, epsabs=0, epsrel=1e-11, limit=200)[0]
                          for a, b in zip(edges[:-1], edges[1:], strict=True) if b > a))

@@ -19,7 +19,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import special
 
 from ..errors import InputError, Problems
 
@@ -28,11 +27,15 @@ KINDS = ("long-crested", "cos-2s", "cos-n")
 
 def cos2s_constant(s):
     """Γ(s+1)/(2√π Γ(s+½)), the normalisation of (13) (s = 2: 0.424413)."""
+    from scipy import special  # on first use (engine/seaway/spectra.py says why)
+
     return np.exp(special.gammaln(s + 1.0) - special.gammaln(s + 0.5)) / (2.0 * math.sqrt(math.pi))
 
 
 def cosn_constant(n):
     """Γ(1+n/2)/(√π Γ(½+n/2)), the normalisation of (14) (n = 2: 2/π)."""
+    from scipy import special  # on first use (engine/seaway/spectra.py says why)
+
     return np.exp(special.gammaln(1.0 + n / 2.0) - special.gammaln(0.5 + n / 2.0)) / math.sqrt(math.pi)
 
 

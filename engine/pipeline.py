@@ -298,7 +298,12 @@ def solve_sections(plan: StripPlan):
     total = plan.steps
     yield Progress(0, total, "2D sections")
     solve_batch = _solve_batch() if np.any(~plan.failed) else None
-    waves = exciting.wave_integrals_by_condition(sec, k0, beta)  # each distinct incident wave once (all speeds)
+    # each distinct incident wave once (all speeds), on the helper thread while the first chunk is assembled
+    waves_later = helper_thread().submit(exciting.wave_integrals_by_condition, sec, k0, beta) if spare_core() else None
+    if waves_later is not None:
+        waves = lambda idx: waves_later.result()(idx)  # noqa: E731
+    else:
+        waves = exciting.wave_integrals_by_condition(sec, k0, beta)
 
     def forces(idx, sol, neg):  # one chunk's sectional forces and Kochin functions: writes its rows
         phi, phi7c, phi7s = _conj(sol.phi, neg), _conj(sol.phi7c, neg), _conj(sol.phi7s, neg)
@@ -319,7 +324,7 @@ def solve_sections(plan: StripPlan):
 
     # a chunk's forces go to the helper thread while this one assembles the next chunk's matrices (each chunk
     # writes its own rows, the same computation wherever it runs: the same bits)
-    pending = []
+    pending = [] if waves_later is None else [waves_later]
     try:
         for ic, idx in enumerate(plan.chunks):
             if idx.size == 0:

@@ -22,14 +22,19 @@ typedef struct { double re, im; } cplx;
 
 /* four doubles in vector lanes (GCC's vector extension): each lane does the scalar operations, in the same order,
  * with no fused multiply-add (-ffp-contract=off), so a lane gives the bits of the one-value code */
+#if defined(__GNUC__) || defined(__clang__)
+#define HAVE_V4 1
 typedef double v4 __attribute__((vector_size(32)));
+#else  /* another compiler (MSVC): the one-value loops only, the same bits */
+#define HAVE_V4 0
+#endif
 
 /* The hottest loops are also compiled for x86-64-v3 and picked at load time where the processor has it: the
  * same IEEE operations, with SSE4.1's rounding instructions for ceil and the VEX encoding (about 0.75 of the
  * assembly's time, benchmarks/profile.md "Round four"). Without the vectoriser: GCC 12 turns the complex
  * products it vectorises into fused multiply-adds (vfmaddsub) even under -ffp-contract=off, which changes the
  * last bits; scalar code keeps numba's (tests/test_native.py). */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11 && defined(__x86_64__) && defined(__linux__)
 #define HOT __attribute__((target_clones("arch=x86-64-v3", "default"), optimize("no-tree-vectorize", "fp-contract=off")))
 #else
 #define HOT
@@ -179,6 +184,7 @@ static inline __attribute__((always_inline)) void points(const cplx *u, cplx *ou
         else out[i] = rest_point(u[i].re, u[i].im, small, asym);
     }
     int64_t q = 0;
+#if HAVE_V4
     for (; q + 4 <= m; q += 4) {  /* four points in vector lanes: r = cadd(cmul(r, h), t[k]) in each */
         const cplx *t0 = taylor + row[q] * (DEG + 1), *t1 = taylor + row[q + 1] * (DEG + 1);
         const cplx *t2 = taylor + row[q + 2] * (DEG + 1), *t3 = taylor + row[q + 3] * (DEG + 1);
@@ -192,6 +198,7 @@ static inline __attribute__((always_inline)) void points(const cplx *u, cplx *ou
         }
         for (int l = 0; l < 4; l++) out[at[q + l]] = table_side(C(rr[l], ri[l]), u[at[q + l]].im);
     }
+#endif
     for (; q < m; q++) {
         const cplx *t = taylor + row[q] * (DEG + 1);
         cplx r = t[DEG];
@@ -357,6 +364,7 @@ void seasheet_stacked_matmul(const cplx *a, const cplx *b, cplx *out, int64_t n,
  * for k = k[i, q]; e^{ik b_j} from (cos, sin) of k b_0, then a running product by e^{ik d} when the b_j are
  * equally spaced (uniform = 1, d their spacing), else (cos, sin) of k b_j each. Dt (n, 3F, nb), k (n, nk),
  * out (n, F, nk); one thread (the far field's batches are its parallelism). */
+#if HAVE_V4
 /* four nodes at a time in vector lanes (v4), each lane the operations of the one-node loop below */
 
 static inline __attribute__((always_inline)) void kochin_ends_4(const cplx *Di, const double *kq, const double *b, cplx *out, int64_t F, int64_t nb,
@@ -403,22 +411,28 @@ static inline __attribute__((always_inline)) void kochin_ends_4(const cplx *Di, 
     }
 }
 
+#endif
+
 HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, cplx *out, int64_t n, int64_t F,
                          int64_t nb, int64_t nk, int64_t uniform, double d) {
     cplx *E = (cplx *)malloc((size_t)(nb + 3 * F) * sizeof(cplx));
+    if (!E) return 1;
+#if HAVE_V4
     v4 *V = (v4 *)aligned_alloc(32, (size_t)(2 * nb + 6 * F) * sizeof(v4));
-    if (!E || !V) {
+    if (!V) {
         free(E);
-        free(V);
         return 1;
     }
+#endif
     cplx *G = E + nb;
     for (int64_t i = 0; i < n; i++) {
         const cplx *Di = Dt + i * 3 * F * nb;
         int64_t q = 0;
+#if HAVE_V4
         for (; q + 4 <= nk; q += 4)
             kochin_ends_4(Di, k + i * nk + q, b, out + i * F * nk + q, F, nb, nk, uniform, d, V, V + nb, V + 2 * nb,
                           V + 2 * nb + 3 * F);
+#endif
         for (; q < nk; q++) {
             double kk = k[i * nk + q];
             if (uniform) {
@@ -443,7 +457,9 @@ HOT int seasheet_kochin_ends(const cplx *Dt, const double *k, const double *b, c
         }
     }
     free(E);
+#if HAVE_V4
     free(V);
+#endif
     return 0;
 }
 

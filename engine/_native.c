@@ -113,15 +113,19 @@ static inline cplx table_side(cplx r, double y) {
     return C(r.re, ri);
 }
 
+/* the Taylor sum of one cell's coefficients t at offset h, by Horner's rule */
+static inline cplx horner(const cplx *t, cplx h) {
+    cplx r = t[DEG];
+    for (int n = DEG - 1; n >= 0; n--) r = cadd(cmul(r, h), t[n]);
+    return r;
+}
+
 /* taylor: (n_cells, DEG+1) complex; returns 0 (and leaves *out) outside 1/8 <= m < 64 or for NaN */
 static inline int table_point(double x, double y, const cplx *taylor, cplx *out) {
     int64_t row;
     cplx h;
     if (!table_index(x, y, &row, &h)) return 0;
-    const cplx *t = taylor + row * (DEG + 1);
-    cplx r = t[DEG];
-    for (int n = DEG - 1; n >= 0; n--) r = cadd(cmul(r, h), t[n]);
-    *out = table_side(r, y);
+    *out = table_side(horner(taylor + row * (DEG + 1), h), y);
     return 1;
 }
 
@@ -199,12 +203,7 @@ static inline __attribute__((always_inline)) void points(const cplx *u, cplx *ou
         for (int l = 0; l < 4; l++) out[at[q + l]] = table_side(C(rr[l], ri[l]), u[at[q + l]].im);
     }
 #endif
-    for (; q < m; q++) {
-        const cplx *t = taylor + row[q] * (DEG + 1);
-        cplx r = t[DEG];
-        for (int k = DEG - 1; k >= 0; k--) r = cadd(cmul(r, h[q]), t[k]);
-        out[at[q]] = table_side(r, u[at[q]].im);
-    }
+    for (; q < m; q++) out[at[q]] = table_side(horner(taylor + row[q] * (DEG + 1), h[q]), u[at[q]].im);
 }
 
 static int n_threads(int64_t requested) {

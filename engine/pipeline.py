@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import math
 import warnings
-from concurrent import futures
 from dataclasses import dataclass
 from typing import Any
 
@@ -354,7 +353,10 @@ def solve_sections(plan: StripPlan):
         for f in pending:
             f.result()  # raises what a chunk's forces raised
     finally:
-        futures.wait(pending)  # a cancelled run leaves nothing writing behind it
+        if pending:
+            from concurrent import futures
+
+            futures.wait(pending)  # a cancelled run leaves nothing writing behind it
     return SectionSolutions(Q=Q, fk=FK, scattering=SC, kochin=koch, kochin7=koch7, kochin7_nsm=koch7n,
                             failed=failed, failures=tuple(failures))
 

@@ -325,22 +325,18 @@ def _compute(inputs: KochinInputs, opts: FarFieldOptions):
     speed = ok & (U > 0)  # at U = 0 the semi-infinite ranges carry nothing: every treatment but taper agrees
     notes.extend(_end_notes(opts, open_end & speed, cut & speed, ok))
     out["notes"] = tuple(notes)
-    plan = _Plan(out=out, a=a, done=set())
     idx = np.flatnonzero(ok)
     if idx.size == 0:
-        plan.done.update(COMBOS)
-        return plan
+        return _Plan(out=out, a=a, done=set(COMBOS))
     w_ok = _Waves(*(getattr(w_all, f)[idx] for f in ("K", "tau", "eps", "k0", "beta")))
     k_far = min(K_FAR_PER_SPACING * np.pi / float(np.min(np.diff(x_nd))), K_FAR_MAX)
     # all nodes once; conditions sorted by their number of used nodes and the used nodes gathered to
     # the front, so that a batch evaluates (almost) only nodes that carry weight
     k_all, wt_all, s_all, sub_all, nu_all = _layout(w_ok, opts, k_far, cut[idx])
     used = wt_all != 0.0
-    plan.__dict__.update(
-        opts=opts, ev=KochinEvaluator(x_nd), idx=idx, w_all=w_all, ell=ell, strengths=(Dq, Dm, Rq, Rm),
-        nodes=(k_all, wt_all, s_all, np.broadcast_to(sub_all, k_all.shape), nu_all), used=used,
-        order=np.argsort(used.sum(axis=1), kind="stable"))
-    return plan
+    return _Plan(out=out, a=a, done=set(), opts=opts, ev=KochinEvaluator(x_nd), idx=idx, w_all=w_all, ell=ell,
+                 strengths=(Dq, Dm, Rq, Rm), nodes=(k_all, wt_all, s_all, np.broadcast_to(sub_all, k_all.shape), nu_all),
+                 used=used, order=np.argsort(used.sum(axis=1), kind="stable"))
 
 
 @dataclass(eq=False)
@@ -356,9 +352,18 @@ class _Plan:
     docs/farfield.md, "Batch independence"). What is evaluated first is kept: values never change later.
     """
 
-    out: dict
-    a: float
-    done: set
+    out: dict  # "R", "Y", "N": (n_cond, 4 combos) non-dimensional (146)-(148), NaN until filled; "notes"
+    a: float  # the length scale of x (length_scale)
+    done: set  # the combinations in out
+    opts: FarFieldOptions | None = None  # the rest: None when no condition is computable
+    ev: KochinEvaluator | None = None
+    idx: np.ndarray | None = None  # the computable conditions
+    w_all: _Waves | None = None
+    ell: np.ndarray | None = None  # ℓ·a, (n_cond,)
+    strengths: tuple | None = None  # Dq, Dm, Rq, Rm: (n_cond, 2 methods, n_x)
+    nodes: tuple | None = None  # k, weights, √(κ²−k²), sub-range flags, ν of the idx conditions (_layout)
+    used: np.ndarray | None = None  # nodes that carry weight
+    order: np.ndarray | None = None  # idx positions sorted by their number of used nodes
 
     def fill(self, combos):
         """Evaluate the combinations of ``combos`` not yet done; returns ``(out, a)``."""
